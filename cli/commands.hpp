@@ -1,0 +1,27 @@
+#pragma once
+// The CLI's subcommands. Each add*Command registers its options on `app` and returns the
+// command: the subcommand it created and what runs it once the command line is parsed.
+
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+namespace mrmp::cli {
+
+/// Exit codes shared by every subcommand.
+enum ExitCode : int {
+  kExitOk = 0,        ///< success (solved, valid...)
+  kExitNotOk = 1,     ///< ran fine but the answer is negative (not solved, invalid plan...)
+  kExitBadInput = 2,  ///< bad input: the message names it
+};
+
+/// A registered subcommand.
+struct Command {
+  CLI::App* app = nullptr;
+  std::function<int()> run;
+};
+
+Command addRoadmapCommand(CLI::App& app);
+Command addGenerateCommand(CLI::App& app);
+
+}  // namespace mrmp::cli

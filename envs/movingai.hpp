@@ -1,0 +1,54 @@
+#pragma once
+/// \file
+/// Readers and writers of the MovingAI MAPF benchmark formats (.map octile grids, .scen files).
+
+#include <string>
+#include <vector>
+
+#include "envs/grid_map.hpp"
+
+namespace mrmp {
+
+/// Reads an octile .map file: `type octile`, `height H`, `width W`, `map`, then H rows of W
+/// characters. `.`, `G`, `S` are passable; `@`, `O`, `T`, `W` are blocked. CRLF line ends are
+/// accepted. The map's name is the file name without extension.
+/// Throws ParseError naming the file and line for a missing, empty or malformed file.
+GridMap loadMovingAiMap(const std::string& path);
+
+/// Writes `map` as an octile .map file (`.` passable, `@` blocked). Throws InputError if the file
+/// cannot be written.
+void saveMovingAiMap(const GridMap& map, const std::string& path);
+
+/// One line of a .scen file: `bucket map width height sx sy gx gy optimal_length`.
+struct ScenarioEntry {
+  int bucket = 0;
+  std::string map;  ///< map file name as written in the scenario
+  int map_width = 0;
+  int map_height = 0;
+  int start_x = 0;
+  int start_y = 0;
+  int goal_x = 0;
+  int goal_y = 0;
+  double optimal_length = 0.0;
+  int line = 0;  ///< 1-based line in the file
+};
+
+/// A parsed .scen file.
+struct Scenario {
+  std::string file;                    ///< the path it was read from
+  std::vector<ScenarioEntry> entries;  ///< in file order
+};
+
+/// Reads a `version 1` .scen file (tab- or space-separated fields).
+/// Throws ParseError naming the file and line for a missing, empty or malformed file.
+Scenario loadMovingAiScenario(const std::string& path);
+
+/// Writes a `version 1` .scen file. Throws InputError if the file cannot be written.
+void saveMovingAiScenario(const Scenario& scenario, const std::string& path);
+
+/// The first `agents` entries of `scenario`, checked against `map`: enough entries, map size as
+/// declared, starts and goals on passable cells, no two agents with the same start or the same
+/// goal. Throws ParseError naming the scenario file and the offending line.
+std::vector<ScenarioEntry> scenarioAgents(const Scenario& scenario, const GridMap& map, int agents);
+
+}  // namespace mrmp

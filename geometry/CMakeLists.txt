@@ -1,0 +1,4 @@
+mrmp_add_library(geometry
+  SOURCES shape.cpp rigid_body.cpp obstacle_set.cpp swept.cpp
+  DEPS mrmp::core Eigen3::Eigen
+  PRIVATE_DEPS fcl)

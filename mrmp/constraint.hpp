@@ -1,0 +1,39 @@
+#pragma once
+/// \file
+/// CBS motion constraints.
+
+#include <cstdint>
+
+#include "mrmp/ids.hpp"
+#include "mrmp/path.hpp"
+
+namespace mrmp {
+
+/// The kind of a motion constraint.
+enum class ConstraintKind : std::uint8_t {
+  Vertex,  ///< the agent may not be at vertex `from` at time t
+  Edge,    ///< the agent may not start traversing from->to at time t (from == to: wait [t, t+1])
+};
+
+/// Forbids one agent one vertex at one time, or one edge (or wait) started at one time.
+struct Constraint {
+  AgentId agent = 0;
+  ConstraintKind kind = ConstraintKind::Vertex;
+  VertexId from = kNoVertex;
+  VertexId to = kNoVertex;
+  Timestep t = 0;
+};
+
+/// The constraint that removes `place` (a state at integer time t, or a motion over [t, t+1]) from
+/// `agent`'s options: its vertex at t, or the edge (or wait) it is on, at the time it entered it.
+inline Constraint constraintFor(AgentId agent, const Place& place, bool is_motion, Timestep t,
+                                const Roadmap& roadmap) noexcept {
+  if (place.atVertex()) {
+    if (is_motion) return Constraint{agent, ConstraintKind::Edge, place.vertex, place.vertex, t};
+    return Constraint{agent, ConstraintKind::Vertex, place.vertex, place.vertex, t};
+  }
+  return Constraint{agent, ConstraintKind::Edge, roadmap.source(place.edge),
+                    roadmap.target(place.edge), t - place.step};
+}
+
+}  // namespace mrmp
