@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "envs/grid_map.hpp"
+#include "mrmp/grid_map.hpp"
 
 namespace mrmp {
 

@@ -4,8 +4,8 @@
 
 #include <memory>
 
-#include "envs/grid_map.hpp"
 #include "geometry/obstacle_set.hpp"
+#include "mrmp/grid_map.hpp"
 
 namespace mrmp {
 

@@ -1,3 +1,3 @@
 mrmp_add_library(roadmaps
   SOURCES hybrid_grid_roadmap.cpp
-  DEPS mrmp::core mrmp::envs)
+  DEPS mrmp::core)

@@ -6,7 +6,7 @@
 #include <functional>
 #include <memory>
 
-#include "envs/grid_map.hpp"
+#include "mrmp/grid_map.hpp"
 #include "mrmp/roadmap.hpp"
 
 namespace mrmp {

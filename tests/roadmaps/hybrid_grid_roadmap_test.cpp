@@ -68,10 +68,11 @@ TEST(HybridGridRoadmap, ResolutionOneIsTheGrid) {
   // Free cells become vertices, 4-neighbour free pairs become edges, isolated cells vanish.
   const GridMap m = parseRows({"..@.", "@.@@", "...@", "@@@."});
   const auto g = build(m, 1);
-  EXPECT_EQ(g.roadmap->numVertices(), 7u);  // the lone cell at (3, 3) is dropped
+  EXPECT_EQ(g.roadmap->numVertices(), 6u);  // the lone cells at (3, 0) and (3, 3) are dropped
+  EXPECT_EQ(g.cellVertex(3, 0), kNoVertex);
   EXPECT_EQ(g.cellVertex(3, 3), kNoVertex);
   EXPECT_NE(g.cellVertex(1, 1), kNoVertex);
-  EXPECT_EQ(g.roadmap->numEdges() / 2, 6u);
+  EXPECT_EQ(g.roadmap->numEdges() / 2, 5u);
 }
 
 TEST(HybridGridRoadmap, FootprintMustNotTouchObstacles) {

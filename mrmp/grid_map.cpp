@@ -1,4 +1,4 @@
-#include "envs/grid_map.hpp"
+#include "mrmp/grid_map.hpp"
 
 #include <algorithm>
 #include <stdexcept>
