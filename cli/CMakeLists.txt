@@ -1,5 +1,6 @@
-add_executable(mrmp_cli main.cpp process_info.cpp cmd_generate.cpp cmd_roadmap.cpp)
+add_executable(mrmp_cli main.cpp process_info.cpp grid_options.cpp cmd_generate.cpp cmd_roadmap.cpp
+                        cmd_solve.cpp cmd_validate.cpp)
 set_target_properties(mrmp_cli PROPERTIES OUTPUT_NAME mrmp RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_include_directories(mrmp_cli PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(mrmp_cli PRIVATE mrmp::envs mrmp::roadmaps CLI11::CLI11
+target_link_libraries(mrmp_cli PRIVATE mrmp::envs mrmp::roadmaps mrmp::solvers CLI11::CLI11
                                        nlohmann_json::nlohmann_json mrmp::warnings)

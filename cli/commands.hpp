@@ -23,5 +23,7 @@ struct Command {
 
 Command addRoadmapCommand(CLI::App& app);
 Command addGenerateCommand(CLI::App& app);
+Command addSolveCommand(CLI::App& app);
+Command addValidateCommand(CLI::App& app);
 
 }  // namespace mrmp::cli

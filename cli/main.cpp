@@ -18,6 +18,8 @@ int main(int argc, char** argv) {
   std::vector<Command> commands = {
       addRoadmapCommand(app),
       addGenerateCommand(app),
+      addSolveCommand(app),
+      addValidateCommand(app),
   };
   try {
     app.parse(argc, argv);

@@ -1,4 +1,6 @@
 mrmp_add_library(envs
-  SOURCES movingai.cpp map_generator.cpp robot_body.cpp workspace.cpp
-          fcl_geometric_model.cpp lattice_conflict_checker.cpp
-  DEPS mrmp::core mrmp::geometry mrmp::roadmaps)
+  SOURCES movingai.cpp map_generator.cpp robot_body.cpp workspace.cpp mesh_workspace.cpp
+          fcl_geometric_model.cpp lattice_conflict_checker.cpp grid_problem.cpp
+          plan_io.cpp
+  DEPS mrmp::core mrmp::geometry mrmp::robots mrmp::roadmaps
+  PRIVATE_DEPS nlohmann_json::nlohmann_json)

@@ -47,6 +47,7 @@ bool distanceCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void
   double d = 0.0;
   if (!cres.isCollision()) {
     fcl::DistanceRequestd request;
+    request.distance_tolerance = 1e-9;
     fcl::DistanceResultd result;
     d = std::max(0.0, fcl::distance(o1, o2, request, result));
   }

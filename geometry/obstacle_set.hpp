@@ -32,7 +32,7 @@ class ObstacleSet {
   /// Whether `body` at `pose` intersects any obstacle (touching counts).
   bool collides(const RigidBody& body, const Pose2& pose) const;
   /// Distance from `body` at `pose` to the nearest obstacle (0 when colliding, +inf when the set
-  /// is empty). Accurate to about 1e-6.
+  /// is empty). Accurate to about 1e-9.
   double distance(const RigidBody& body, const Pose2& pose) const;
 
  private:

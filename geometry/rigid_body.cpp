@@ -56,6 +56,7 @@ bool partsCollide(const FclPart& a, const fcl::Transform3d& ta, const FclPart& b
 double partsDistance(const FclPart& a, const fcl::Transform3d& ta, const FclPart& b,
                      const fcl::Transform3d& tb) {
   fcl::DistanceRequestd request;
+  request.distance_tolerance = 1e-9;
   fcl::DistanceResultd result;
   const double d = fcl::distance(a.geometry.get(), ta * a.origin, b.geometry.get(), tb * b.origin,
                                  request, result);

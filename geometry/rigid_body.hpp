@@ -49,7 +49,7 @@ class RigidBody {
 /// Whether body a at pose pa and body b at pose pb intersect (touching counts as intersecting).
 bool collide(const RigidBody& a, const Pose2& pa, const RigidBody& b, const Pose2& pb);
 
-/// Distance between a at pa and b at pb; 0 when they intersect. Accurate to about 1e-6.
+/// Distance between a at pa and b at pb; 0 when they intersect. Accurate to about 1e-9.
 double distance(const RigidBody& a, const Pose2& pa, const RigidBody& b, const Pose2& pb);
 
 }  // namespace mrmp

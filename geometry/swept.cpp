@@ -1,35 +1,68 @@
 #include "geometry/swept.hpp"
 
+#include <algorithm>
 #include <cmath>
-#include <functional>
+#include <vector>
+
+#include "geometry/detail/fcl_data.hpp"
 
 namespace mrmp {
 namespace {
 
-// GJK distances are accurate to about this much; subtracted so the bound stays conservative.
-constexpr double kDistanceSlack = 2e-6;
+// Distances are requested to 1e-9 (GJK over-estimates by at most that much); the slack is
+// subtracted so the bound stays conservative. It must stay well below the tolerance by which
+// robot bodies are shrunk, or touching robots could never be proven apart.
+constexpr double kDistanceSlack = 1e-8;
 
-// Interval [s0, s1] of the motion is free when the clearance at its middle exceeds the largest
-// relative displacement from the middle to either end; otherwise it is split in two.
-bool intervalCollides(const std::function<double(double)>& clearance, double speed, double s0,
-                      double s1, double min_interval) {
-  struct Span {
-    double s0, s1;
-  };
-  std::vector<Span> stack{{s0, s1}};
-  while (!stack.empty()) {
-    const Span span = stack.back();
-    stack.pop_back();
-    const double mid = 0.5 * (span.s0 + span.s1);
-    const double d = clearance(mid);
+bool convex(const Shape& s) { return s.kind != ShapeKind::Mesh; }
+
+// Linear motion of one body over the unit interval.
+struct Motion {
+  Pose2 p0, p1;
+  double radius;  // planar radius of the body about its origin
+  Pose2 at(double s) const { return interpolate(p0, p1, s); }
+  double dx() const { return p1.x - p0.x; }
+  double dy() const { return p1.y - p0.y; }
+  double spin() const { return radius * yawChange(p0, p1); }
+};
+
+// Conservative advancement (Mirtich 1996; Zhang et al. 2006) of one pair of parts.
+// From time s, with distance d and nearest points pa, pb, the gap along n = (pb - pa) / d
+// shrinks no faster than max(0, -n . (vb - va)) plus the rotational speeds (parts are convex, so
+// the plane through the nearest points separates them); for a non-convex part the full relative
+// speed is used instead. The pair is free until the gap can have closed; advance and repeat.
+bool pairCollides(const detail::FclPart& x, bool x_convex, const Motion& a,
+                  const detail::FclPart& y, bool y_convex, const Motion& b, double min_step) {
+  const double wx = b.dx() - a.dx(), wy = b.dy() - a.dy();
+  const double spin = a.spin() + b.spin();
+  const double full_rate = std::hypot(wx, wy) + spin;
+  double s = 0.0;
+  while (true) {
+    const fcl::Transform3d ta = a.at(s).isometry();
+    const fcl::Transform3d tb = b.at(s).isometry();
+    if (detail::partsCollide(x, ta, y, tb)) return true;
+    fcl::DistanceRequestd request(true);
+    request.distance_tolerance = 1e-9;
+    fcl::DistanceResultd result;
+    const double d = fcl::distance(x.geometry.get(), ta * x.origin, y.geometry.get(), tb * y.origin,
+                                   request, result);
     if (d <= 0.0) return true;
-    const double reach = speed * 0.5 * (span.s1 - span.s0);
-    if (d - kDistanceSlack > reach) continue;
-    if (span.s1 - span.s0 <= min_interval) return true;  // cannot prove freedom: conservative
-    stack.push_back({mid, span.s1});
-    stack.push_back({span.s0, mid});
+    double rate = full_rate;
+    if (x_convex && y_convex) {
+      const Eigen::Vector3d n = result.nearest_points[1] - result.nearest_points[0];
+      const double len = std::hypot(n.x(), n.y());
+      // The planar part of the separating direction; a vertical one says nothing here.
+      if (len > 0.5 * n.norm() && len > 0.0) {
+        const double approach = -(n.x() * wx + n.y() * wy) / len;
+        rate = std::max(0.0, approach) + spin;
+      }
+    }
+    if (rate <= 0.0) return false;
+    const double step = (d - kDistanceSlack) / rate;
+    if (step < min_step) return true;  // cannot be proven apart: conservative
+    s += step;
+    if (s >= 1.0) return false;
   }
-  return false;
 }
 
 }  // namespace
@@ -40,20 +73,37 @@ double sweepLength(const RigidBody& body, const Pose2& p0, const Pose2& p1) {
 
 bool sweptCollide(const RigidBody& a, const Pose2& pa0, const Pose2& pa1, const RigidBody& b,
                   const Pose2& pb0, const Pose2& pb1, double min_interval) {
-  if (collide(a, pa0, b, pb0) || collide(a, pa1, b, pb1)) return true;
-  const double speed = sweepLength(a, pa0, pa1) + sweepLength(b, pb0, pb1);
-  auto clearance = [&](double s) {
-    return distance(a, interpolate(pa0, pa1, s), b, interpolate(pb0, pb1, s));
-  };
-  return intervalCollides(clearance, speed, 0.0, 1.0, min_interval);
+  const Motion ma{pa0, pa1, a.planarRadius()};
+  const Motion mb{pb0, pb1, b.planarRadius()};
+  const auto& xs = a.data().parts;
+  const auto& ys = b.data().parts;
+  for (std::size_t i = 0; i < xs.size(); ++i) {
+    for (std::size_t j = 0; j < ys.size(); ++j) {
+      if (pairCollides(xs[i], convex(a.shapes()[i]), ma, ys[j], convex(b.shapes()[j]), mb,
+                       min_interval)) {
+        return true;
+      }
+    }
+  }
+  return false;
 }
 
 bool sweptCollide(const ObstacleSet& obstacles, const RigidBody& body, const Pose2& p0,
                   const Pose2& p1, double min_interval) {
-  if (obstacles.collides(body, p0) || obstacles.collides(body, p1)) return true;
-  const double speed = sweepLength(body, p0, p1);
-  auto clearance = [&](double s) { return obstacles.distance(body, interpolate(p0, p1, s)); };
-  return intervalCollides(clearance, speed, 0.0, 1.0, min_interval);
+  // Obstacles are many and of any shape: advance with the full speed bound on the clearance.
+  const double rate = sweepLength(body, p0, p1);
+  double s = 0.0;
+  while (true) {
+    const Pose2 p = interpolate(p0, p1, s);
+    if (obstacles.collides(body, p)) return true;
+    if (rate <= 0.0) return false;
+    const double d = obstacles.distance(body, p);
+    if (d <= 0.0) return true;
+    const double step = (d - kDistanceSlack) / rate;
+    if (step < min_interval) return true;
+    s += step;
+    if (s >= 1.0) return false;
+  }
 }
 
 }  // namespace mrmp

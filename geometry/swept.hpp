@@ -3,10 +3,12 @@
 /// Continuous (swept) collision checks that cannot miss a collision.
 ///
 /// FCL's own continuousCollide, with default settings, can step over thin bodies; these checks
-/// instead bound how far any point of a body can move between two sampled instants and only
-/// declare an interval free when the measured distance exceeds that bound. They are
-/// conservative: an interval is reported colliding when freedom cannot be proven down to
-/// `min_interval` of the motion.
+/// use conservative advancement instead: from a collision-free instant they move forward only as
+/// far as the measured distance proves free, given an upper bound on how fast the gap can close
+/// (for convex parts: the approach speed along the separating direction plus the rotational
+/// speeds; otherwise the full relative speed). They cannot miss a collision. They are
+/// conservative: a motion is reported colliding when freedom cannot be proven with steps of at
+/// least `min_interval` of the motion.
 
 #include "geometry/obstacle_set.hpp"
 #include "geometry/pose2.hpp"

@@ -1,3 +1,4 @@
 mrmp_add_library(roadmaps
-  SOURCES hybrid_grid_roadmap.cpp
-  DEPS mrmp::core)
+  SOURCES hybrid_grid_roadmap.cpp prm_roadmap.cpp ompl_lattice_roadmap.cpp roadmap_io.cpp
+  DEPS mrmp::core
+  PRIVATE_DEPS mrmp_ompl)

@@ -1,0 +1,86 @@
+#include "envs/grid_problem.hpp"
+
+#include <limits>
+
+#include "mrmp/error.hpp"
+
+namespace mrmp {
+
+GridSetting::GridSetting(GridMap map, const GridSettings& settings)
+    : map_(std::move(map)), settings_(settings) {
+  HybridGridParams params;
+  params.resolution = settings.resolution;
+  params.footprint = settings.footprint;
+  grid_ = buildHybridGridRoadmap(map_, params);
+  robot_ =
+      std::make_shared<const RobotBody>(RobotBody::square(settings.footprint, settings.tolerances));
+  workspace_ = gridWorkspace(map_);
+
+  const Roadmap& r = *grid_.roadmap;
+  constexpr auto kNone = std::numeric_limits<std::uint32_t>::max();
+  component_.assign(r.numVertices(), kNone);
+  std::vector<VertexId> queue;
+  std::uint32_t next = 0;
+  for (VertexId s = 0; s < r.numVertices(); ++s) {
+    if (component_[s] != kNone) continue;
+    queue.assign(1, s);
+    component_[s] = next;
+    for (std::size_t i = 0; i < queue.size(); ++i) {
+      for (EdgeId e = r.edgesBegin(queue[i]); e < r.edgesEnd(queue[i]); ++e) {
+        const VertexId u = r.target(e);
+        if (component_[u] == kNone) {
+          component_[u] = next;
+          queue.push_back(u);
+        }
+      }
+    }
+    ++next;
+  }
+}
+
+GridProblem makeGridProblem(std::shared_ptr<const GridSetting> setting, const Scenario& scenario,
+                            int agents) {
+  GridProblem p;
+  p.entries = scenarioAgents(scenario, setting->map(), agents);
+  const HybridGridRoadmap& grid = setting->grid();
+  std::vector<std::shared_ptr<const RobotBody>> bodies;
+  for (std::size_t i = 0; i < p.entries.size(); ++i) {
+    const ScenarioEntry& e = p.entries[i];
+    Agent a;
+    a.roadmap = grid.roadmap;
+    a.start = grid.cellVertex(e.start_x, e.start_y);
+    a.goal = grid.cellVertex(e.goal_x, e.goal_y);
+    const std::string who = "agent " + std::to_string(i);
+    if (a.start == kNoVertex) {
+      throw ParseError(scenario.file, e.line,
+                       who + ": start (" + std::to_string(e.start_x) + ", " +
+                           std::to_string(e.start_y) + ") is not on the roadmap (isolated cell)");
+    }
+    if (a.goal == kNoVertex) {
+      throw ParseError(scenario.file, e.line,
+                       who + ": goal (" + std::to_string(e.goal_x) + ", " +
+                           std::to_string(e.goal_y) + ") is not on the roadmap (isolated cell)");
+    }
+    if (setting->component(a.start) != setting->component(a.goal)) {
+      throw ParseError(scenario.file, e.line, who + ": goal is unreachable from the start");
+    }
+    p.instance.agents.push_back(std::move(a));
+    bodies.push_back(setting->robot());
+  }
+  checkInstance(p.instance);
+  p.conflicts =
+      std::make_unique<LatticeConflictChecker>(p.instance, bodies, setting->settings().edge_check);
+  p.geometry = std::make_unique<FclGeometricModel>(setting->workspace(), bodies);
+  p.setting = std::move(setting);
+  return p;
+}
+
+GridProblem loadGridProblem(const std::string& map_file, const std::string& scen_file, int agents,
+                            const GridSettings& settings) {
+  GridMap map = loadMovingAiMap(map_file);
+  const Scenario scen = loadMovingAiScenario(scen_file);
+  return makeGridProblem(std::make_shared<const GridSetting>(std::move(map), settings), scen,
+                         agents);
+}
+
+}  // namespace mrmp

@@ -1,0 +1,40 @@
+#pragma once
+/// \file
+/// Saving and loading roadmaps in mrmp's own exact text format, and GraphML export.
+///
+/// The roadmap text format (version 1), one record per line, fields separated by one space:
+///
+///     mrmp-roadmap 1
+///     space <R2|SE2> <dimension>
+///     vertices <n>
+///     edges <m>                          (undirected edges)
+///     lattice none | lattice <width> <height> <origin_x> <origin_y> <spacing>
+///     v <x> <y> [<yaw>] [<ix> <iy>]      (n lines, vertex 0 first; ix iy only with a lattice)
+///     e <u> <v> <duration>               (m lines, each undirected edge once, u < v)
+///
+/// Doubles are written in the shortest form that reads back to the same value, so a saved
+/// roadmap loads bit-for-bit equal (configurations, edges, durations, lattice description and
+/// lattice coordinates).
+
+#include <string>
+
+#include "mrmp/roadmap.hpp"
+
+namespace mrmp {
+
+/// Writes `roadmap` to `path` in the format above. Throws InputError when the file cannot be
+/// written.
+void saveRoadmap(const Roadmap& roadmap, const std::string& path);
+
+/// Reads a roadmap written by saveRoadmap. Throws ParseError(path, line, ...) for a missing or
+/// unreadable file (line 0), a wrong header or version, bad or inconsistent counts, bad numbers,
+/// vertices out of lattice order, edges to unknown vertices, self-loops, duplicate edges, bad
+/// durations, a truncated file or trailing content.
+Roadmap loadRoadmap(const std::string& path);
+
+/// Writes `roadmap` as a GraphML undirected graph: nodes "n<id>" with data x, y (and yaw for
+/// SE2; ix, iy for lattice roadmaps), each undirected edge once with data duration. Throws
+/// InputError when the file cannot be written.
+void exportGraphMl(const Roadmap& roadmap, const std::string& path);
+
+}  // namespace mrmp

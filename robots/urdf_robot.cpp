@@ -1,0 +1,256 @@
+#include "robots/urdf_robot.hpp"
+
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+#include <utility>
+
+#include <tinyxml.h>
+#include <urdf_model/model.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include "geometry/mesh_loader.hpp"
+#include "mrmp/error.hpp"
+
+namespace mrmp {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr char kPackageScheme[] = "package://";
+constexpr char kFileScheme[] = "file://";
+
+std::string linkLabel(const std::string& name) { return "link '" + name + "'"; }
+
+bool startsWith(const std::string& s, const char* prefix) { return s.rfind(prefix, 0) == 0; }
+
+// Checks the XML and each <collision> element's geometry, records the line of each <collision>
+// element by link name, drops the <visual> elements (their geometry is not needed and is not
+// checked) and returns the remaining text for urdfdom.
+std::string prepareXml(const std::string& xml, const std::string& source,
+                       std::map<std::string, std::vector<int>>& collision_lines) {
+  TiXmlDocument doc;
+  doc.Parse(xml.c_str());
+  if (doc.Error()) {
+    throw ParseError(source, doc.ErrorRow(), std::string("malformed URDF: ") + doc.ErrorDesc());
+  }
+  TiXmlElement* robot = doc.FirstChildElement("robot");
+  if (!robot) throw ParseError(source, 0, "malformed URDF: no <robot> element");
+  for (TiXmlElement* link = robot->FirstChildElement("link"); link;
+       link = link->NextSiblingElement("link")) {
+    const char* name = link->Attribute("name");
+    const std::string label = linkLabel(name ? name : "");
+    std::vector<int>& lines = collision_lines[name ? name : ""];
+    for (const TiXmlElement* collision = link->FirstChildElement("collision"); collision;
+         collision = collision->NextSiblingElement("collision")) {
+      lines.push_back(collision->Row());
+      const TiXmlElement* geometry = collision->FirstChildElement("geometry");
+      if (!geometry) {
+        throw ParseError(source, collision->Row(), label + ": <collision> without <geometry>");
+      }
+      const TiXmlElement* shape = geometry->FirstChildElement();
+      if (!shape) throw ParseError(source, geometry->Row(), label + ": empty <geometry>");
+      const std::string kind = shape->Value();
+      if (kind != "box" && kind != "cylinder" && kind != "sphere" && kind != "mesh") {
+        throw ParseError(source, shape->Row(),
+                         label + ": unsupported collision geometry <" + kind + ">");
+      }
+    }
+    while (TiXmlElement* visual = link->FirstChildElement("visual")) link->RemoveChild(visual);
+  }
+  TiXmlPrinter printer;
+  doc.Accept(&printer);
+  return printer.CStr();
+}
+
+Eigen::Isometry3d toIsometry(const urdf::Pose& pose) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translate(Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z));
+  t.rotate(Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z)
+               .normalized());
+  return t;
+}
+
+// The folder of package `name`; empty when it cannot be found.
+fs::path findPackage(const std::string& name, const fs::path& base_dir,
+                     const UrdfOptions& options) {
+  std::error_code ec;
+  for (const std::string& root : options.package_paths) {
+    const fs::path candidate = fs::path(root) / name;
+    if (fs::is_directory(candidate, ec)) return candidate;
+  }
+  fs::path dir = fs::absolute(base_dir.empty() ? fs::path(".") : base_dir, ec).lexically_normal();
+  if (dir.filename().empty()) dir = dir.parent_path();  // a trailing separator
+  while (!dir.empty()) {
+    if (dir.filename() == name) return dir;
+    if (fs::is_directory(dir / name, ec)) return dir / name;
+    if (dir == dir.parent_path()) break;
+    dir = dir.parent_path();
+  }
+  return {};
+}
+
+// Where a URDF mesh filename points. Throws std::invalid_argument with the reason when the
+// name cannot be resolved.
+fs::path resolveMesh(const std::string& filename, const fs::path& base_dir,
+                     const UrdfOptions& options) {
+  if (startsWith(filename, kPackageScheme)) {
+    const std::string rest = filename.substr(sizeof(kPackageScheme) - 1);
+    const std::size_t slash = rest.find('/');
+    const std::string package = rest.substr(0, slash);
+    if (package.empty() || slash == std::string::npos || slash + 1 == rest.size()) {
+      throw std::invalid_argument("malformed package URI '" + filename + "'");
+    }
+    const fs::path root = findPackage(package, base_dir, options);
+    if (root.empty()) {
+      throw std::invalid_argument("package '" + package + "' of mesh '" + filename +
+                                  "' not found in the package paths, the URDF's folder or its "
+                                  "parents");
+    }
+    return root / rest.substr(slash + 1);
+  }
+  fs::path path;
+  if (startsWith(filename, kFileScheme)) {
+    path = filename.substr(sizeof(kFileScheme) - 1);
+  } else if (filename.find("://") != std::string::npos) {
+    throw std::invalid_argument("unsupported mesh URI '" + filename + "'");
+  } else {
+    path = filename;
+  }
+  return path.is_absolute() ? path : base_dir / path;
+}
+
+// State of one parse: where meshes come from and the meshes loaded so far.
+struct Context {
+  const std::string& source;
+  fs::path base_dir;
+  const UrdfOptions& options;
+  const std::map<std::string, std::vector<int>>& collision_lines;
+  std::map<std::string, std::shared_ptr<const TriangleMesh>> meshes;
+};
+
+std::shared_ptr<const TriangleMesh> meshFor(Context& ctx, const std::string& filename,
+                                            const std::string& label, int line) {
+  fs::path path;
+  try {
+    path = resolveMesh(filename, ctx.base_dir, ctx.options);
+  } catch (const std::invalid_argument& e) {
+    throw ParseError(ctx.source, line, label + ": " + e.what());
+  }
+  const std::string key = path.lexically_normal().string();
+  if (auto it = ctx.meshes.find(key); it != ctx.meshes.end()) return it->second;
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) {
+    throw ParseError(ctx.source, line, label + ": mesh file not found: " + key);
+  }
+  try {
+    auto mesh = loadMesh(key);
+    ctx.meshes.emplace(key, mesh);
+    return mesh;
+  } catch (const ParseError& e) {
+    throw ParseError(ctx.source, line, label + ": cannot load mesh: " + e.what());
+  }
+}
+
+Shape makeShape(Context& ctx, const urdf::Geometry& geometry, const Eigen::Isometry3d& origin,
+                const std::string& label, int line) {
+  try {
+    switch (geometry.type) {
+      case urdf::Geometry::BOX: {
+        const auto& box = static_cast<const urdf::Box&>(geometry);
+        return Shape::box(box.dim.x, box.dim.y, box.dim.z, origin);
+      }
+      case urdf::Geometry::CYLINDER: {
+        const auto& cylinder = static_cast<const urdf::Cylinder&>(geometry);
+        return Shape::cylinder(cylinder.radius, cylinder.length, origin);
+      }
+      case urdf::Geometry::SPHERE:
+        return Shape::sphere(static_cast<const urdf::Sphere&>(geometry).radius, origin);
+      case urdf::Geometry::MESH: {
+        const auto& mesh = static_cast<const urdf::Mesh&>(geometry);
+        const Eigen::Vector3d scale(mesh.scale.x, mesh.scale.y, mesh.scale.z);
+        if (!scale.allFinite() || (scale.array() == 0.0).any()) {
+          throw ParseError(ctx.source, line, label + ": mesh scale must be finite and non-zero");
+        }
+        return Shape::meshShape(meshFor(ctx, mesh.filename, label, line), scale, origin);
+      }
+      default:
+        break;
+    }
+  } catch (const std::invalid_argument& e) {
+    throw ParseError(ctx.source, line, label + ": " + e.what());
+  }
+  throw ParseError(ctx.source, line, label + ": unsupported collision geometry");
+}
+
+void addLinkShapes(Context& ctx, const urdf::Link& link, const Eigen::Isometry3d& pose,
+                   std::vector<Shape>& shapes) {
+  std::vector<urdf::CollisionSharedPtr> collisions = link.collision_array;
+  if (collisions.empty() && link.collision) collisions.push_back(link.collision);
+  const std::string label = linkLabel(link.name);
+  const auto lines = ctx.collision_lines.find(link.name);
+  for (std::size_t k = 0; k < collisions.size(); ++k) {
+    const int line =
+        lines != ctx.collision_lines.end() && k < lines->second.size() ? lines->second[k] : 0;
+    if (!collisions[k] || !collisions[k]->geometry) {
+      throw ParseError(ctx.source, line, label + ": <collision> without geometry");
+    }
+    shapes.push_back(makeShape(ctx, *collisions[k]->geometry,
+                               pose * toIsometry(collisions[k]->origin), label, line));
+  }
+}
+
+}  // namespace
+
+RobotModel loadUrdf(const std::string& path, const UrdfOptions& options) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) throw ParseError(path, 0, "no such file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ParseError(path, 0, "cannot open the file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parseUrdf(text.str(), path, fs::path(path).parent_path().string(), options);
+}
+
+RobotModel parseUrdf(const std::string& xml, const std::string& source_name,
+                     const std::string& base_dir, const UrdfOptions& options) {
+  std::map<std::string, std::vector<int>> collision_lines;
+  const std::string prepared = prepareXml(xml, source_name, collision_lines);
+  urdf::ModelInterfaceSharedPtr model;
+  try {
+    model = urdf::parseURDF(prepared);
+  } catch (const std::exception& e) {
+    throw ParseError(source_name, 0, std::string("malformed URDF: ") + e.what());
+  }
+  if (!model || !model->getRoot()) {
+    throw ParseError(source_name, 0,
+                     "malformed URDF: rejected by urdfdom (its console_bridge log says why)");
+  }
+
+  Context ctx{source_name, fs::path(base_dir), options, collision_lines, {}};
+  RobotModel result;
+  result.name = model->getName();
+  // Depth-first from the root; each link's pose composes the joint origins along its chain.
+  std::vector<std::pair<urdf::LinkConstSharedPtr, Eigen::Isometry3d>> stack;
+  stack.emplace_back(model->getRoot(), Eigen::Isometry3d::Identity());
+  while (!stack.empty()) {
+    const auto [link, pose] = stack.back();
+    stack.pop_back();
+    addLinkShapes(ctx, *link, pose, result.shapes);
+    for (auto joint = link->child_joints.rbegin(); joint != link->child_joints.rend(); ++joint) {
+      const urdf::LinkConstSharedPtr child = model->getLink((*joint)->child_link_name);
+      if (!child) continue;
+      stack.emplace_back(child, pose * toIsometry((*joint)->parent_to_joint_origin_transform));
+    }
+  }
+  if (result.shapes.empty()) {
+    throw ParseError(source_name, 0, "robot '" + result.name + "' has no collision geometry");
+  }
+  return result;
+}
+
+}  // namespace mrmp

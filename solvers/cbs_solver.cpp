@@ -1,0 +1,143 @@
+#include "solvers/cbs_solver.hpp"
+
+#include <queue>
+
+#include "mrmp/constraint.hpp"
+#include "solvers/solver_common.hpp"
+
+namespace mrmp {
+
+CbsSolver::Params CbsSolver::Params::fromList(const ParamList& list) {
+  rejectUnknown("cbs", list, {"ll_max_expansions"});
+  Params p;
+  for (const auto& [k, v] : list) {
+    if (k == "ll_max_expansions") p.low_level.max_expansions = parseUnsigned(k, v);
+  }
+  return p;
+}
+
+ParamList CbsSolver::Params::toList() const {
+  return {{"ll_max_expansions", std::to_string(low_level.max_expansions)}};
+}
+
+namespace {
+
+constexpr std::uint32_t kNoParent = std::uint32_t(-1);
+
+// A constraint-tree node: the constraint added over its parent and the replanned path.
+struct Node {
+  std::uint32_t parent;
+  Constraint constraint;  // unused at the root
+  std::uint32_t path;     // index into the path pool (agent = constraint.agent)
+  long long cost;
+};
+
+struct Frontier {
+  long long cost;
+  std::uint32_t node;
+  bool operator<(const Frontier& o) const {  // priority_queue: largest first
+    if (cost != o.cost) return cost > o.cost;
+    return node < o.node;
+  }
+};
+
+}  // namespace
+
+SolveResult CbsSolver::solve(const SolveInput& input) {
+  SolveSession session(input, params_.low_level);
+  const Instance& inst = input.instance;
+  const auto n = static_cast<AgentId>(inst.size());
+  if (!session.goalsReachable(nullptr)) return session.finish(SolveStatus::Infeasible);
+
+  std::vector<Node> nodes;
+  std::vector<Path> pool;  // pool[0..n) are the root paths
+  ConstraintTable table;
+  ConflictAvoidanceTable cat;
+
+  // Root: every agent on its own shortest path.
+  for (AgentId a = 0; a < n; ++a) {
+    table.reset(inst.agents[a].goal);
+    LowLevelResult r = session.plan(a, table);
+    if (r.status != LowLevelStatus::Found) {
+      const StopReason why = input.termination.check();
+      return session.finish(why != StopReason::None ? statusFor(why) : SolveStatus::Infeasible);
+    }
+    pool.push_back(std::move(r.path));
+  }
+  long long root_cost = 0;
+  for (const Path& p : pool) root_cost += arrivalTime(p);
+  nodes.push_back(Node{kNoParent, Constraint{}, 0, root_cost});
+  SolveStats& stats = session.stats();
+  stats.hl_generated = 1;
+
+  std::priority_queue<Frontier> open;
+  open.push({root_cost, 0});
+  Solution solution(n);
+  std::vector<std::uint32_t> path_of(n);
+  std::vector<char> have(n);
+
+  // The paths of node i: for each agent, the deepest replanned path on the way to the root.
+  auto collect = [&](std::uint32_t i) {
+    std::fill(have.begin(), have.end(), 0);
+    AgentId missing = n;
+    for (; i != 0 && missing > 0; i = nodes[i].parent) {
+      const AgentId a = nodes[i].constraint.agent;
+      if (!have[a]) {
+        have[a] = 1;
+        path_of[a] = nodes[i].path;
+        --missing;
+      }
+    }
+    for (AgentId a = 0; a < n; ++a) {
+      if (!have[a]) path_of[a] = a;
+    }
+  };
+
+  while (!open.empty()) {
+    if (const StopReason why = input.termination.check(stats.hl_expanded);
+        why != StopReason::None) {
+      return session.finish(statusFor(why));
+    }
+    const std::uint32_t id = open.top().node;
+    open.pop();
+    ++stats.hl_expanded;
+    collect(id);
+    for (AgentId a = 0; a < n; ++a) solution[a] = pool[path_of[a]];
+    const std::optional<Conflict> conflict =
+        session.timeConflicts([&] { return input.conflicts.firstConflict(solution); });
+    if (!conflict) return session.finish(SolveStatus::Solved, std::move(solution));
+
+    const bool motion = conflict->kind == ConflictKind::Motion;
+    const Constraint branches[2] = {
+        constraintFor(conflict->a, conflict->place_a, motion, conflict->t,
+                      inst.roadmap(conflict->a)),
+        constraintFor(conflict->b, conflict->place_b, motion, conflict->t,
+                      inst.roadmap(conflict->b)),
+    };
+    for (const Constraint& c : branches) {
+      const AgentId a = c.agent;
+      table.reset(inst.agents[a].goal);
+      table.add(c, inst.roadmap(a));
+      for (std::uint32_t i = id; i != 0; i = nodes[i].parent) {
+        if (nodes[i].constraint.agent == a) table.add(nodes[i].constraint, inst.roadmap(a));
+      }
+      cat.clear();
+      for (AgentId b = 0; b < n; ++b) {
+        if (b != a) cat.addPath(inst.roadmap(b), solution[b]);
+      }
+      LowLevelResult r = session.plan(a, table, &cat);
+      if (r.status == LowLevelStatus::Stopped) {
+        return session.finish(statusFor(input.termination.check()));
+      }
+      if (r.status != LowLevelStatus::Found) continue;  // this branch has no solution
+      const long long cost = nodes[id].cost - arrivalTime(pool[path_of[a]]) + arrivalTime(r.path);
+      pool.push_back(std::move(r.path));
+      nodes.push_back(Node{id, c, std::uint32_t(pool.size() - 1), cost});
+      open.push({cost, std::uint32_t(nodes.size() - 1)});
+      ++stats.hl_generated;
+    }
+  }
+  return session.finish(SolveStatus::Infeasible);
+}
+
+}  // namespace mrmp

@@ -1,0 +1,48 @@
+#pragma once
+/// \file
+/// Conflict-Based Search with motion constraints.
+///
+/// Sharon, Stern, Felner, Sturtevant, "Conflict-based search for optimal multi-agent
+/// pathfinding", Artificial Intelligence 219, 2015 - the vanilla algorithm as analysed by Lee,
+/// Motes, Morales, Amato, "An Analysis of Constraint-Based Multi-Agent Pathfinding Algorithms".
+///
+/// Best-first search over the constraint tree by sum of costs. A node's conflict is the first
+/// one in time (vertex conflicts at t before motion conflicts over [t, t+1], then by agent ids);
+/// it makes two children, each forbidding one agent its own place at that time: its vertex at
+/// t, or the edge (a wait counting as the edge (v, v)) it is traversing, at the time it started
+/// it. At resolution >= 2 the two agents may be on different vertices.
+///
+/// Guarantees: optimal (minimum sum of costs) under the conflict model, and complete for
+/// solvable instances given enough time. Ties between nodes of equal cost go to the most
+/// recently generated node.
+
+#include "solvers/solver.hpp"
+#include "solvers/space_time_astar.hpp"
+
+namespace mrmp {
+
+/// CBS (registry name "cbs").
+class CbsSolver : public Solver {
+ public:
+  /// Parameters of CBS.
+  struct Params {
+    LowLevelParams low_level;  ///< "ll_max_expansions"
+
+    /// Reads key/value pairs; throws InputError for an unknown key or a bad value.
+    static Params fromList(const ParamList& list);
+    /// The parameters as key/value pairs.
+    ParamList toList() const;
+  };
+
+  CbsSolver() = default;
+  explicit CbsSolver(const Params& params) : params_(params) {}
+
+  std::string name() const override { return "cbs"; }
+  ParamList params() const override { return params_.toList(); }
+  SolveResult solve(const SolveInput& input) override;
+
+ private:
+  Params params_;
+};
+
+}  // namespace mrmp

@@ -1,0 +1,56 @@
+#include "solvers/constraint_table.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace mrmp {
+
+void ConstraintTable::reset(VertexId goal) {
+  goal_ = goal;
+  last_time_ = -1;
+  goal_last_ = -1;
+  goal_blocked_ = false;
+  permanent_.clear();
+  timed_.clear();
+}
+
+void ConstraintTable::insert(std::uint32_t kind, std::uint32_t id, Timestep t, bool permanent) {
+  if (id >= (1u << 30)) throw std::length_error("ConstraintTable: id above 2^30");
+  if (t < 0) {
+    if (!permanent) return;
+    t = 0;
+  }
+  const std::uint32_t k = key(kind, id);
+  if (permanent) {
+    auto [value, added] = permanent_.insert(k, std::uint32_t(t));
+    if (!added && Timestep(*value) > t) *value = std::uint32_t(t);
+  } else {
+    timed_.insert(timedKey(k, t), 0);
+  }
+  last_time_ = std::max(last_time_, t);
+  if (kind != kEdge && id == goal_) {
+    if (permanent) goal_blocked_ = true;
+    goal_last_ = std::max(goal_last_, t);
+  }
+}
+
+void ConstraintTable::forbidVertex(VertexId v, Timestep t) { insert(kVertex, v, t, false); }
+void ConstraintTable::forbidEdge(EdgeId e, Timestep t) { insert(kEdge, e, t, false); }
+void ConstraintTable::forbidWait(VertexId v, Timestep t) { insert(kWait, v, t, false); }
+void ConstraintTable::forbidVertexFrom(VertexId v, Timestep t) { insert(kVertex, v, t, true); }
+void ConstraintTable::forbidEdgeFrom(EdgeId e, Timestep t) { insert(kEdge, e, t, true); }
+void ConstraintTable::forbidWaitFrom(VertexId v, Timestep t) { insert(kWait, v, t, true); }
+
+void ConstraintTable::add(const Constraint& c, const Roadmap& roadmap) {
+  if (c.kind == ConstraintKind::Vertex) {
+    forbidVertex(c.from, c.t);
+  } else if (c.from == c.to) {
+    forbidWait(c.from, c.t);
+  } else {
+    const EdgeId e = roadmap.findEdge(c.from, c.to);
+    if (e == kNoEdge) throw std::invalid_argument("ConstraintTable: constraint on a non-edge");
+    forbidEdge(e, c.t);
+  }
+}
+
+}  // namespace mrmp

@@ -1,0 +1,86 @@
+#pragma once
+/// \file
+/// What one low-level search may not do: CBS constraints and reservations of other agents.
+
+#include <cstdint>
+
+#include "mrmp/constraint.hpp"
+#include "mrmp/ids.hpp"
+#include "mrmp/roadmap.hpp"
+#include "solvers/detail/flat_hash.hpp"
+
+namespace mrmp {
+
+/// Forbidden (vertex, time), (edge, start time) and (wait, time) entries for one agent, each
+/// either at one time or from a time on ("permanent", e.g. another agent resting at its goal).
+///
+/// Every restriction reduces to these three: being at a vertex at t; starting to traverse an
+/// edge at t (which covers all its interior states and motions); waiting at a vertex over
+/// [t, t+1]. After lastTime() the table no longer changes with time. Ids must be below 2^30;
+/// entries at negative times are ignored.
+class ConstraintTable {
+ public:
+  /// An empty table for an agent whose goal is `goal`.
+  explicit ConstraintTable(VertexId goal = kNoVertex) : goal_(goal) {}
+
+  /// Empties the table and sets the agent's goal.
+  void reset(VertexId goal);
+
+  /// Forbids being at v at time t.
+  void forbidVertex(VertexId v, Timestep t);
+  /// Forbids starting edge e at time t.
+  void forbidEdge(EdgeId e, Timestep t);
+  /// Forbids waiting at v over [t, t+1].
+  void forbidWait(VertexId v, Timestep t);
+  /// Forbids being at v at any time >= t.
+  void forbidVertexFrom(VertexId v, Timestep t);
+  /// Forbids starting edge e at any time >= t.
+  void forbidEdgeFrom(EdgeId e, Timestep t);
+  /// Forbids waiting at v over [t', t'+1] for every t' >= t.
+  void forbidWaitFrom(VertexId v, Timestep t);
+  /// Adds a CBS constraint (of this table's agent) on `roadmap`.
+  void add(const Constraint& c, const Roadmap& roadmap);
+
+  /// Whether being at v at time t is forbidden.
+  bool vertexForbidden(VertexId v, Timestep t) const noexcept { return check(key(kVertex, v), t); }
+  /// Whether starting edge e at time t is forbidden.
+  bool edgeForbidden(EdgeId e, Timestep t) const noexcept { return check(key(kEdge, e), t); }
+  /// Whether waiting at v over [t, t+1] is forbidden.
+  bool waitForbidden(VertexId v, Timestep t) const noexcept { return check(key(kWait, v), t); }
+
+  /// Latest time mentioned by any entry (-1 when empty): from lastTime() + 1 on, every query
+  /// answers the same at every time.
+  Timestep lastTime() const noexcept { return last_time_; }
+  /// Earliest time from which the agent may stay at its goal forever (kNever if never).
+  Timestep goalFreeFrom() const noexcept { return goal_blocked_ ? kNever : goal_last_ + 1; }
+  /// Whether the table has no entries.
+  bool empty() const noexcept { return timed_.empty() && permanent_.empty(); }
+  /// Number of entries.
+  std::size_t size() const noexcept { return timed_.size() + permanent_.size(); }
+
+ private:
+  // Keys: kind (2 bits) | id (30 bits); timed keys add the time in the low 32 bits.
+  enum : std::uint32_t { kVertex = 0, kEdge = 1, kWait = 2 };
+  static std::uint32_t key(std::uint32_t kind, std::uint32_t id) noexcept {
+    return (kind << 30) | id;
+  }
+  static std::uint64_t timedKey(std::uint32_t k, Timestep t) noexcept {
+    return (std::uint64_t(k) << 32) | std::uint32_t(t);
+  }
+  bool check(std::uint32_t k, Timestep t) const noexcept {
+    if (!permanent_.empty()) {
+      if (const auto* from = permanent_.find(k); from && t >= Timestep(*from)) return true;
+    }
+    return timed_.contains(timedKey(k, t));
+  }
+  void insert(std::uint32_t kind, std::uint32_t id, Timestep t, bool permanent);
+
+  VertexId goal_;
+  Timestep last_time_ = -1;
+  Timestep goal_last_ = -1;
+  bool goal_blocked_ = false;
+  detail::FlatMap64 permanent_;  // key -> earliest time
+  detail::FlatMap64 timed_;      // timed keys
+};
+
+}  // namespace mrmp

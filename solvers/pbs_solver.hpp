@@ -1,0 +1,36 @@
+#pragma once
+/// \file
+/// Priority-Based Search (PBS): depth-first search over priority trees.
+///
+/// Ma, Harabor, Stuckey, Li, Koenig, "Searching with consistent prioritization for multi-agent
+/// path finding", AAAI 2019. The same node expansion as CBSw/P (PBS's plan update), explored
+/// depth first: the cheaper child first, the other kept for backtracking.
+///
+/// Guarantees: returned solutions are conflict-free; neither optimal nor complete.
+
+#include "solvers/solver.hpp"
+#include "solvers/space_time_astar.hpp"
+
+namespace mrmp {
+
+/// PBS (registry name "pbs").
+class PbsSolver : public Solver {
+ public:
+  /// Parameters of PBS.
+  struct Params {
+    LowLevelParams low_level;  ///< "ll_max_expansions"
+    static Params fromList(const ParamList& list);
+    ParamList toList() const;
+  };
+
+  PbsSolver() = default;
+  explicit PbsSolver(const Params& params) : params_(params) {}
+  std::string name() const override { return "pbs"; }
+  ParamList params() const override { return params_.toList(); }
+  SolveResult solve(const SolveInput& input) override;
+
+ private:
+  Params params_;
+};
+
+}  // namespace mrmp

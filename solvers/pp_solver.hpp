@@ -1,0 +1,41 @@
+#pragma once
+/// \file
+/// Prioritized planning.
+///
+/// Erdmann, Lozano-Perez, "On multiple moving objects", Algorithmica 2, 1987; Silver,
+/// "Cooperative pathfinding", AIIDE 2005. Agents plan one after another in a fixed order, each
+/// avoiding the paths of all earlier agents (through the conflict model, goals included). With
+/// restarts, a failed order is replaced by a random permutation drawn from a seeded generator.
+///
+/// Guarantees: returned solutions are conflict-free; neither optimal nor complete.
+
+#include <cstdint>
+
+#include "solvers/solver.hpp"
+#include "solvers/space_time_astar.hpp"
+
+namespace mrmp {
+
+/// Prioritized planning (registry name "pp").
+class PpSolver : public Solver {
+ public:
+  /// Parameters of prioritized planning.
+  struct Params {
+    LowLevelParams low_level;    ///< "ll_max_expansions"
+    std::uint64_t restarts = 0;  ///< "restarts": random orders tried after the first fails
+    std::uint64_t seed = 1;      ///< "seed" of the order shuffles
+    static Params fromList(const ParamList& list);
+    ParamList toList() const;
+  };
+
+  PpSolver() = default;
+  explicit PpSolver(const Params& params) : params_(params) {}
+  std::string name() const override { return "pp"; }
+  ParamList params() const override { return params_.toList(); }
+  SolveResult solve(const SolveInput& input) override;
+
+ private:
+  Params params_;
+};
+
+}  // namespace mrmp

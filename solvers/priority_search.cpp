@@ -1,0 +1,283 @@
+#include "solvers/priority_search.hpp"
+
+#include <algorithm>
+#include <queue>
+
+#include "solvers/reservation.hpp"
+#include "solvers/solver_common.hpp"
+
+namespace mrmp::detail {
+namespace {
+
+constexpr std::uint32_t kNoParent = std::uint32_t(-1);
+
+struct Node {
+  std::uint32_t parent;
+  AgentId high, low;  // the pair added over the parent: `high` before `low` (root: unused)
+  std::vector<std::pair<AgentId, std::uint32_t>> replanned;  // (agent, path index)
+  long long cost;
+};
+
+// The priority relation of one node as adjacency lists: above[a] are the agents directly
+// before a, below[a] those directly after.
+struct Priorities {
+  std::vector<std::vector<AgentId>> above, below;
+
+  explicit Priorities(std::size_t n) : above(n), below(n) {}
+  void add(AgentId high, AgentId low) {
+    if (std::find(below[high].begin(), below[high].end(), low) != below[high].end()) return;
+    below[high].push_back(low);
+    above[low].push_back(high);
+  }
+  // Agents reachable from `from` along `next` (excluding `from`), marked in `mark`.
+  static void reach(const std::vector<std::vector<AgentId>>& next, AgentId from,
+                    std::vector<char>& mark) {
+    std::fill(mark.begin(), mark.end(), 0);
+    std::vector<AgentId> stack{from};
+    while (!stack.empty()) {
+      const AgentId a = stack.back();
+      stack.pop_back();
+      for (AgentId b : next[a]) {
+        if (!mark[b]) {
+          mark[b] = 1;
+          stack.push_back(b);
+        }
+      }
+    }
+  }
+};
+
+class Search {
+ public:
+  Search(const SolveInput& input, PriorityOrder order, const LowLevelParams& ll)
+      : input_(input), order_(order), session_(input, ll), n_(AgentId(input.instance.size())) {}
+
+  SolveResult run();
+
+ private:
+  // Paths of node i, as path indices per agent.
+  void collect(std::uint32_t i, std::vector<std::uint32_t>& path_of) const;
+  Priorities prioritiesOf(std::uint32_t i) const;
+  // Builds the child of `parent` adding high before low; false when pruned.
+  bool expandChild(std::uint32_t parent, const std::vector<std::uint32_t>& parent_paths,
+                   AgentId high, AgentId low, Node& child, StopReason& stop);
+  bool replan(AgentId a, const Priorities& pr, const std::vector<std::uint32_t>& path_of,
+              std::uint32_t& path_index, StopReason& stop);
+
+  const SolveInput& input_;
+  PriorityOrder order_;
+  SolveSession session_;
+  AgentId n_;
+  std::vector<Node> nodes_;
+  std::vector<Path> pool_;
+  ConstraintTable table_;
+  ConflictAvoidanceTable cat_;
+  std::vector<Reservation> reservations_;
+  std::vector<char> mark_;
+};
+
+void Search::collect(std::uint32_t i, std::vector<std::uint32_t>& path_of) const {
+  std::vector<char> have(n_, 0);
+  path_of.assign(n_, 0);
+  for (;; i = nodes_[i].parent) {
+    for (auto it = nodes_[i].replanned.rbegin(); it != nodes_[i].replanned.rend(); ++it) {
+      if (!have[it->first]) {
+        have[it->first] = 1;
+        path_of[it->first] = it->second;
+      }
+    }
+    if (nodes_[i].parent == kNoParent) break;
+  }
+}
+
+Priorities Search::prioritiesOf(std::uint32_t i) const {
+  Priorities pr(n_);
+  for (; nodes_[i].parent != kNoParent; i = nodes_[i].parent) pr.add(nodes_[i].high, nodes_[i].low);
+  return pr;
+}
+
+bool Search::replan(AgentId a, const Priorities& pr, const std::vector<std::uint32_t>& path_of,
+                    std::uint32_t& path_index, StopReason& stop) {
+  const Instance& inst = input_.instance;
+  table_.reset(inst.agents[a].goal);
+  Priorities::reach(pr.above, a, mark_);
+  for (AgentId b = 0; b < n_; ++b) {
+    if (!mark_[b]) continue;
+    reservations_.clear();
+    reservationsFor(input_.conflicts, a, b, inst.roadmap(b), pool_[path_of[b]], reservations_);
+    addReservations(reservations_, table_);
+  }
+  // Agents that are not above `a` are soft obstacles: ties go to paths that avoid them.
+  cat_.clear();
+  for (AgentId b = 0; b < n_; ++b) {
+    if (b != a && !mark_[b]) cat_.addPath(inst.roadmap(b), pool_[path_of[b]]);
+  }
+  LowLevelResult r = session_.plan(a, table_, &cat_);
+  if (r.status == LowLevelStatus::Stopped) {
+    stop = input_.termination.check();
+    if (stop == StopReason::None) stop = StopReason::Deadline;
+    return false;
+  }
+  if (r.status != LowLevelStatus::Found) return false;
+  pool_.push_back(std::move(r.path));
+  path_index = std::uint32_t(pool_.size() - 1);
+  return true;
+}
+
+bool Search::expandChild(std::uint32_t parent, const std::vector<std::uint32_t>& parent_paths,
+                         AgentId high, AgentId low, Node& child, StopReason& stop) {
+  Priorities pr = prioritiesOf(parent);
+  // A cycle: `high` already comes after `low`.
+  Priorities::reach(pr.below, low, mark_);
+  if (mark_[high]) return false;
+  pr.add(high, low);
+
+  // `low` and everything after it, in topological order.
+  std::vector<char> affected(n_, 0);
+  Priorities::reach(pr.below, low, mark_);
+  for (AgentId a = 0; a < n_; ++a) affected[a] = mark_[a];
+  affected[low] = 1;
+  std::vector<int> indegree(n_, 0);
+  for (AgentId a = 0; a < n_; ++a) {
+    if (!affected[a]) continue;
+    for (AgentId b : pr.above[a]) indegree[a] += affected[b] ? 1 : 0;
+  }
+  std::vector<AgentId> order;
+  for (AgentId a = 0; a < n_; ++a) {
+    if (affected[a] && indegree[a] == 0) order.push_back(a);
+  }
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    for (AgentId b : pr.below[order[i]]) {
+      if (affected[b] && --indegree[b] == 0) order.push_back(b);
+    }
+  }
+
+  std::vector<std::uint32_t> path_of = parent_paths;
+  child = Node{parent, high, low, {}, 0};
+  std::vector<char> above(n_);
+  for (AgentId a : order) {
+    bool needs = a == low;
+    if (!needs) {
+      Priorities::reach(pr.above, a, mark_);
+      above = mark_;
+      needs = session_.timeConflicts([&] {
+        for (AgentId b = 0; b < n_; ++b) {
+          if (above[b] &&
+              input_.conflicts.pathsConflict(a, pool_[path_of[a]], b, pool_[path_of[b]])) {
+            return true;
+          }
+        }
+        return false;
+      });
+    }
+    if (!needs) continue;
+    std::uint32_t index = 0;
+    if (!replan(a, pr, path_of, index, stop)) return false;
+    path_of[a] = index;
+    child.replanned.emplace_back(a, index);
+  }
+  long long cost = 0;
+  for (AgentId a = 0; a < n_; ++a) cost += arrivalTime(pool_[path_of[a]]);
+  child.cost = cost;
+  return true;
+}
+
+SolveResult Search::run() {
+  const Instance& inst = input_.instance;
+  if (!session_.goalsReachable(nullptr)) return session_.finish(SolveStatus::Infeasible);
+  mark_.assign(n_, 0);
+  Node root{kNoParent, 0, 0, {}, 0};
+  for (AgentId a = 0; a < n_; ++a) {
+    table_.reset(inst.agents[a].goal);
+    LowLevelResult r = session_.plan(a, table_);
+    if (r.status != LowLevelStatus::Found) {
+      const StopReason why = input_.termination.check();
+      return session_.finish(why != StopReason::None ? statusFor(why) : SolveStatus::Infeasible);
+    }
+    root.cost += arrivalTime(r.path);
+    pool_.push_back(std::move(r.path));
+    root.replanned.emplace_back(a, std::uint32_t(pool_.size() - 1));
+  }
+  nodes_.push_back(std::move(root));
+  SolveStats& stats = session_.stats();
+  stats.hl_generated = 1;
+
+  struct Entry {
+    long long cost;
+    std::uint32_t node;
+    bool operator<(const Entry& o) const {
+      if (cost != o.cost) return cost > o.cost;
+      return node < o.node;
+    }
+  };
+  std::priority_queue<Entry> open;   // best-first
+  std::vector<std::uint32_t> stack;  // depth-first
+  auto push = [&](std::uint32_t id) {
+    if (order_ == PriorityOrder::BestFirst) {
+      open.push({nodes_[id].cost, id});
+    } else {
+      stack.push_back(id);
+    }
+  };
+  auto empty = [&] { return order_ == PriorityOrder::BestFirst ? open.empty() : stack.empty(); };
+  auto pop = [&] {
+    std::uint32_t id;
+    if (order_ == PriorityOrder::BestFirst) {
+      id = open.top().node;
+      open.pop();
+    } else {
+      id = stack.back();
+      stack.pop_back();
+    }
+    return id;
+  };
+  push(0);
+
+  std::vector<std::uint32_t> path_of;
+  Solution solution(n_);
+  while (!empty()) {
+    if (const StopReason why = input_.termination.check(stats.hl_expanded);
+        why != StopReason::None) {
+      return session_.finish(statusFor(why));
+    }
+    const std::uint32_t id = pop();
+    ++stats.hl_expanded;
+    collect(id, path_of);
+    for (AgentId a = 0; a < n_; ++a) solution[a] = pool_[path_of[a]];
+    const std::optional<Conflict> conflict =
+        session_.timeConflicts([&] { return input_.conflicts.firstConflict(solution); });
+    if (!conflict) return session_.finish(SolveStatus::Solved, std::move(solution));
+
+    std::uint32_t children[2];
+    int made = 0;
+    const std::pair<AgentId, AgentId> pairs[2] = {{conflict->a, conflict->b},
+                                                  {conflict->b, conflict->a}};
+    for (const auto& [high, low] : pairs) {
+      Node child;
+      StopReason stop = StopReason::None;
+      if (!expandChild(id, path_of, high, low, child, stop)) {
+        if (stop != StopReason::None) return session_.finish(statusFor(stop));
+        continue;
+      }
+      nodes_.push_back(std::move(child));
+      children[made++] = std::uint32_t(nodes_.size() - 1);
+      ++stats.hl_generated;
+    }
+    if (order_ == PriorityOrder::DepthFirst && made == 2 &&
+        nodes_[children[0]].cost < nodes_[children[1]].cost) {
+      std::swap(children[0], children[1]);  // the cheaper child is explored first
+    }
+    for (int i = 0; i < made; ++i) push(children[i]);
+  }
+  return session_.finish(SolveStatus::Infeasible);
+}
+
+}  // namespace
+
+SolveResult prioritySearch(const SolveInput& input, PriorityOrder order,
+                           const LowLevelParams& low_level) {
+  Search search(input, order, low_level);
+  return search.run();
+}
+
+}  // namespace mrmp::detail

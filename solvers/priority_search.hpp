@@ -1,0 +1,24 @@
+#pragma once
+/// \file
+/// Search over priority orderings, shared by CBSw/P (best-first) and PBS (depth-first).
+
+#include "solvers/solver.hpp"
+#include "solvers/space_time_astar.hpp"
+
+namespace mrmp::detail {
+
+/// How the priority tree is explored.
+enum class PriorityOrder : std::uint8_t {
+  BestFirst,   ///< lowest sum of costs first (CBSw/P)
+  DepthFirst,  ///< the cheaper child first, backtracking on failure (PBS)
+};
+
+/// Runs the priority search. A node holds a set of priority pairs and one path per agent. Its
+/// first conflict between i and j makes two children, adding i before j or j before i; in a
+/// child the lower agent is replanned, then, in topological order, every agent below it whose
+/// path now conflicts with an agent above it, each avoiding the paths of all agents above it
+/// (PBS's plan update). Children with a priority cycle or a failed replan are pruned.
+SolveResult prioritySearch(const SolveInput& input, PriorityOrder order,
+                           const LowLevelParams& low_level);
+
+}  // namespace mrmp::detail

@@ -1,0 +1,34 @@
+#pragma once
+/// \file
+/// Turning other agents' paths into low-level restrictions, through the conflict model.
+
+#include <vector>
+
+#include "mrmp/conflict_checker.hpp"
+#include "mrmp/path.hpp"
+#include "solvers/constraint_table.hpp"
+
+namespace mrmp {
+
+/// One restriction derived from another agent's path: being at a vertex, starting an edge or
+/// waiting at a vertex at time t, or from time t on (permanent).
+struct Reservation {
+  enum class Kind : std::uint8_t { Vertex, Edge, Wait };
+  Kind kind;
+  bool permanent;
+  std::uint32_t id;  ///< vertex or edge of the restricted agent's roadmap
+  Timestep t;
+};
+
+/// Everything agent `self` must avoid so as not to collide with agent `other` following `path`
+/// on `other_roadmap`: for every time, the states and motions of self's roadmap that conflict
+/// with other's state and motion (ConflictChecker::conflictingStates / conflictingMotions);
+/// after other's path ends, permanently, those conflicting with it resting at its last vertex.
+/// Appends to `out`.
+void reservationsFor(const ConflictChecker& conflicts, AgentId self, AgentId other,
+                     const Roadmap& other_roadmap, const Path& path, std::vector<Reservation>& out);
+
+/// Adds reservations to a constraint table.
+void addReservations(const std::vector<Reservation>& reservations, ConstraintTable& table);
+
+}  // namespace mrmp

@@ -1,0 +1,295 @@
+#include "roadmaps/roadmap_io.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "mrmp/error.hpp"
+#include "mrmp/grid_map.hpp"
+#include "roadmaps/hybrid_grid_roadmap.hpp"
+#include "roadmaps/prm_roadmap.hpp"
+#include "test_support.hpp"
+
+namespace mrmp {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A fresh file path for the running test, under the build tree.
+std::string tempPath(const std::string& suffix) {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const fs::path dir = fs::path(MRMP_BINARY_DIR) / "roadmaps_io_test_tmp";
+  fs::create_directories(dir);
+  const fs::path p = dir / (std::string(info->test_suite_name()) + "." + info->name() + suffix);
+  fs::remove(p);
+  return p.string();
+}
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void writeFile(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+}
+
+void expectIdentical(const Roadmap& a, const Roadmap& b) {
+  ASSERT_EQ(a.space(), b.space());
+  ASSERT_EQ(a.dimension(), b.dimension());
+  ASSERT_EQ(a.numVertices(), b.numVertices());
+  ASSERT_EQ(a.numEdges(), b.numEdges());
+  EXPECT_EQ(a.unitDurations(), b.unitDurations());
+  EXPECT_EQ(a.maxDuration(), b.maxDuration());
+  for (VertexId v = 0; v < a.numVertices(); ++v) {
+    ASSERT_EQ(std::memcmp(a.config(v), b.config(v), sizeof(double) * a.dimension()), 0) << v;
+  }
+  for (EdgeId e = 0; e < a.numEdges(); ++e) {
+    ASSERT_EQ(a.source(e), b.source(e));
+    ASSERT_EQ(a.target(e), b.target(e));
+    ASSERT_EQ(a.duration(e), b.duration(e));
+  }
+  ASSERT_EQ(a.lattice().has_value(), b.lattice().has_value());
+  if (a.lattice()) {
+    EXPECT_EQ(a.lattice()->width, b.lattice()->width);
+    EXPECT_EQ(a.lattice()->height, b.lattice()->height);
+    EXPECT_EQ(a.lattice()->origin_x, b.lattice()->origin_x);
+    EXPECT_EQ(a.lattice()->origin_y, b.lattice()->origin_y);
+    EXPECT_EQ(a.lattice()->spacing, b.lattice()->spacing);
+    for (VertexId v = 0; v < a.numVertices(); ++v) {
+      ASSERT_EQ(a.latticeX(v), b.latticeX(v));
+      ASSERT_EQ(a.latticeY(v), b.latticeY(v));
+    }
+  }
+}
+
+Roadmap se2Prm() {
+  const StateValidity valid = [](const double* c) { return std::hypot(c[0] - 5, c[1] - 5) > 1.5; };
+  const MotionValidity motion = [](const double*, const double*) { return true; };
+  PrmParams p;
+  p.vertices = 120;
+  p.seed = 77;
+  EdgeTiming timing;
+  timing.speed = 0.4;
+  timing.angular_speed = 0.3;
+  return buildPrmRoadmap(ConfigSpace::SE2, {0.0, 10.0, 0.0, 10.0}, valid, motion, p, timing);
+}
+
+HybridGridRoadmap hybridRoadmap() {
+  GridMap map(9, 6);
+  map.setBlocked(2, 1);
+  map.setBlocked(2, 2);
+  map.setBlocked(6, 3);
+  map.setBlocked(0, 5);
+  HybridGridParams hp;
+  hp.resolution = 3;
+  return buildHybridGridRoadmap(map, hp);
+}
+
+TEST(RoadmapIo, PrmRoundTripIsExact) {
+  const Roadmap g = se2Prm();
+  ASSERT_FALSE(g.unitDurations());
+  ASSERT_GT(g.maxDuration(), 2);
+  const std::string path = tempPath(".roadmap");
+  saveRoadmap(g, path);
+  const Roadmap h = loadRoadmap(path);
+  expectIdentical(g, h);
+  EXPECT_FALSE(h.lattice().has_value());
+  saveRoadmap(h, path + "2");
+  EXPECT_EQ(readFile(path), readFile(path + "2"));
+}
+
+TEST(RoadmapIo, LatticeRoundTripKeepsLatticeLookups) {
+  const HybridGridRoadmap hybrid = hybridRoadmap();
+  const Roadmap& g = *hybrid.roadmap;
+  const std::string path = tempPath(".roadmap");
+  saveRoadmap(g, path);
+  const Roadmap h = loadRoadmap(path);
+  expectIdentical(g, h);
+  ASSERT_TRUE(h.lattice().has_value());
+  EXPECT_TRUE(h.unitDurations());
+  for (int iy = -1; iy <= g.lattice()->height; ++iy) {
+    for (int ix = -1; ix <= g.lattice()->width; ++ix) {
+      ASSERT_EQ(h.latticeVertex(ix, iy), g.latticeVertex(ix, iy)) << ix << "," << iy;
+    }
+  }
+  EXPECT_EQ(h.latticeVertex(3, 0), g.latticeVertex(3, 0));
+  EXPECT_NE(h.latticeVertex(0, 0), kNoVertex);
+}
+
+TEST(RoadmapIo, EmptyAndHandWrittenRoadmapsLoad) {
+  const std::string path = tempPath(".roadmap");
+  saveRoadmap(Roadmap(), path);
+  EXPECT_EQ(loadRoadmap(path).numVertices(), 0u);
+
+  writeFile(path,
+            "mrmp-roadmap 1\r\nspace R2 2\r\nvertices 3\r\nedges 2\r\nlattice none\r\n"
+            "v 0 0\r\nv 1.5 -2e-3\r\nv 0.1 0.2\r\ne 1 0 4\r\ne 1 2 1\r\n\r\n");
+  const Roadmap g = loadRoadmap(path);
+  ASSERT_EQ(g.numVertices(), 3u);
+  EXPECT_EQ(g.numEdges(), 4u);
+  EXPECT_EQ(g.config(1)[1], -2e-3);
+  EXPECT_EQ(g.duration(g.findEdge(0, 1)), 4);
+  EXPECT_EQ(g.duration(g.findEdge(2, 1)), 1);
+}
+
+struct Malformed {
+  const char* name;
+  std::string text;
+  int line;
+  const char* message;
+};
+
+const std::string kHead = "mrmp-roadmap 1\nspace R2 2\n";
+const std::string kTwo = kHead + "vertices 2\nedges 1\nlattice none\nv 0 0\nv 1 1\n";
+
+TEST(RoadmapIo, MalformedFilesNameTheLine) {
+  const std::vector<Malformed> cases = {
+      {"header", "hello 1\n", 1, "not an mrmp roadmap"},
+      {"version", "mrmp-roadmap 2\n", 1, "version"},
+      {"space", "mrmp-roadmap 1\nspace R3 2\n", 2, "unknown configuration space"},
+      {"dimension", "mrmp-roadmap 1\nspace SE2 2\n", 2, "does not match"},
+      {"count", kHead + "vertices -1\n", 3, "out of range"},
+      {"count word", kHead + "vertices many\n", 3, "bad vertex count"},
+      {"missing edges", kHead + "vertices 1\nlattice none\n", 4, "edges <count>"},
+      {"lattice", kHead + "vertices 0\nedges 0\nlattice 3 3 0 0\n", 5, "lattice"},
+      {"spacing", kHead + "vertices 0\nedges 0\nlattice 3 3 0 0 0\n", 5, "spacing"},
+      {"number", kHead + "vertices 1\nedges 0\nlattice none\nv 1.0 abc\n", 6, "bad coordinate"},
+      {"trailing junk", kHead + "vertices 1\nedges 0\nlattice none\nv 1.0 2x\n", 6, "bad"},
+      {"not finite", kHead + "vertices 1\nedges 0\nlattice none\nv 1.0 nan\n", 6, "finite"},
+      {"fields", kHead + "vertices 1\nedges 0\nlattice none\nv 1 2 3\n", 6, "v <x> <y>"},
+      {"truncated vertices", kHead + "vertices 3\nedges 0\nlattice none\nv 0 0\nv 1 1\n", 8,
+       "unexpected end of file"},
+      {"unknown vertex", kTwo + "e 0 2 1\n", 8, "out of range"},
+      {"truncated edges", kTwo, 8, "unexpected end of file"},
+      {"self-loop", kTwo + "e 1 1 1\n", 8, "self-loop"},
+      {"zero duration", kTwo + "e 0 1 0\n", 8, "duration"},
+      {"long duration", kTwo + "e 0 1 70000\n", 8, "duration"},
+      {"duplicate", kHead + "vertices 2\nedges 2\nlattice none\nv 0 0\nv 1 1\ne 0 1 1\ne 1 0 2\n",
+       9, "duplicate edge"},
+      {"extra", kTwo + "e 0 1 1\nv 2 2\n", 9, "unexpected content"},
+      {"lattice order", kHead + "vertices 2\nedges 0\nlattice 3 3 0 0 1\nv 1 0 1 0\nv 0 0 0 0\n", 7,
+       "row-major"},
+      {"lattice range", kHead + "vertices 1\nedges 0\nlattice 3 3 0 0 1\nv 1 0 3 0\n", 6,
+       "lattice column"},
+  };
+  for (const Malformed& c : cases) {
+    const std::string path = tempPath(std::string(".") + c.name);
+    writeFile(path, c.text);
+    try {
+      loadRoadmap(path);
+      ADD_FAILURE() << c.name << ": expected ParseError";
+    } catch (const ParseError& e) {
+      EXPECT_EQ(e.line(), c.line) << c.name << ": " << e.what();
+      EXPECT_EQ(e.file(), path);
+      EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos)
+          << c.name << ": " << e.what();
+    }
+  }
+}
+
+TEST(RoadmapIo, MissingOrEmptyFileIsLineZero) {
+  const std::string path = tempPath(".roadmap");
+  try {
+    loadRoadmap(path);
+    FAIL() << "expected ParseError";
+  } catch (const ParseError& e) {
+    EXPECT_EQ(e.line(), 0);
+  }
+  writeFile(path, "");
+  try {
+    loadRoadmap(path);
+    FAIL() << "expected ParseError";
+  } catch (const ParseError& e) {
+    EXPECT_EQ(e.line(), 0);
+    EXPECT_NE(std::string(e.what()).find("empty"), std::string::npos);
+  }
+}
+
+TEST(RoadmapIo, UnwritablePathsAreInputErrors) {
+  const std::string path = tempPath("") + "/no/such/dir/out.roadmap";
+  EXPECT_THROW(saveRoadmap(se2Prm(), path), InputError);
+  EXPECT_THROW(exportGraphMl(se2Prm(), path), InputError);
+}
+
+// Minimal XML well-formedness: balanced, properly nested tags with quoted attributes.
+bool wellFormedXml(const std::string& xml, std::string& root) {
+  std::vector<std::string> stack;
+  std::size_t i = 0;
+  bool seen_root = false;
+  while ((i = xml.find('<', i)) != std::string::npos) {
+    const std::size_t end = xml.find('>', i);
+    if (end == std::string::npos) return false;
+    const std::string tag = xml.substr(i + 1, end - i - 1);
+    i = end + 1;
+    if (tag.empty()) return false;
+    if (std::count(tag.begin(), tag.end(), '"') % 2 != 0) return false;
+    if (tag[0] == '?') {
+      if (seen_root || tag.back() != '?') return false;
+      continue;
+    }
+    if (tag[0] == '/') {
+      if (stack.empty() || stack.back() != tag.substr(1)) return false;
+      stack.pop_back();
+      continue;
+    }
+    const std::string name = tag.substr(0, tag.find_first_of(" /"));
+    if (stack.empty()) {
+      if (seen_root) return false;
+      seen_root = true;
+      root = name;
+    }
+    if (tag.back() != '/') stack.push_back(name);
+  }
+  return seen_root && stack.empty();
+}
+
+std::size_t countOf(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t i = text.find(what); i != std::string::npos; i = text.find(what, i + 1)) ++n;
+  return n;
+}
+
+void checkGraphMl(const Roadmap& g, const std::string& path) {
+  exportGraphMl(g, path);
+  const std::string xml = readFile(path);
+  std::string root;
+  ASSERT_TRUE(wellFormedXml(xml, root));
+  EXPECT_EQ(root, "graphml");
+  EXPECT_NE(xml.find("edgedefault=\"undirected\""), std::string::npos);
+  EXPECT_EQ(countOf(xml, "<node "), g.numVertices());
+  EXPECT_EQ(countOf(xml, "<edge "), g.numEdges() / 2);
+  EXPECT_EQ(countOf(xml, "<data key=\"yaw\">"),
+            g.space() == ConfigSpace::SE2 ? g.numVertices() : 0);
+  EXPECT_EQ(countOf(xml, "<data key=\"duration\">"), g.numEdges() / 2);
+  // Each undirected edge exactly once.
+  std::set<std::pair<long, long>> edges;
+  for (std::size_t i = xml.find("<edge "); i != std::string::npos; i = xml.find("<edge ", i + 1)) {
+    long u = -1, v = -1;
+    ASSERT_EQ(std::sscanf(xml.c_str() + i, "<edge source=\"n%ld\" target=\"n%ld\"", &u, &v), 2);
+    ASSERT_NE(g.findEdge(VertexId(u), VertexId(v)), kNoEdge);
+    EXPECT_TRUE(edges.emplace(std::min(u, v), std::max(u, v)).second) << u << " " << v;
+  }
+  EXPECT_EQ(edges.size(), g.numEdges() / 2);
+}
+
+TEST(RoadmapIo, GraphMlIsWellFormedWithEachEdgeOnce) {
+  checkGraphMl(se2Prm(), tempPath(".se2.graphml"));
+  checkGraphMl(*hybridRoadmap().roadmap, tempPath(".lattice.graphml"));
+}
+
+}  // namespace
+}  // namespace mrmp

@@ -1,0 +1,1 @@
+mrmp_add_test(robots_urdf_robot_test SOURCES urdf_robot_test.cpp LIBS mrmp::robots)
