@@ -32,6 +32,12 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
+# OMPL 1.5 exports no imported target.
+add_library(mrmp_ompl INTERFACE)
+target_include_directories(mrmp_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(mrmp_ompl INTERFACE ${OMPL_LIBRARIES} Boost::serialization Boost::filesystem
+                                          Boost::system)
+
 add_subdirectory(mrmp core)  # binary dir "core": build/mrmp is the CLI
 add_subdirectory(geometry)
 add_subdirectory(robots)
