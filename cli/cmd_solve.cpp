@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
-#include "cli/grid_options.hpp"
+#include "cli/problem_options.hpp"
 #include "cli/process_info.hpp"
 #include "envs/plan_io.hpp"
 #include "mrmp/error.hpp"
@@ -25,7 +25,7 @@ std::atomic<bool> g_stop{false};
 extern "C" void onSignal(int) { g_stop.store(true); }
 
 struct SolveOptions {
-  GridOptions grid;
+  ProblemOptions problem;
   std::string solver = "cbs";
   std::vector<std::string> params;
   double time_limit = 60.0;
@@ -48,11 +48,8 @@ ParamList parseParams(const std::vector<std::string>& items) {
 }
 
 int run(const SolveOptions& o) {
-  if (o.grid.map.empty() || o.grid.scen.empty() || o.grid.agents <= 0) {
-    throw InputError("solve: --map, --scen and --agents are required");
-  }
   auto solver = makeSolver(o.solver, parseParams(o.params));
-  GridProblem problem = loadGridProblem(o.grid.map, o.grid.scen, o.grid.agents, o.grid.settings());
+  const LoadedProblem problem = loadProblem(o.problem);
 
   Termination termination;
   termination.setTimeLimit(o.time_limit);
@@ -60,7 +57,7 @@ int run(const SolveOptions& o) {
   termination.setStopFlag(&g_stop);
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
-  const SolveInput input{problem.instance, *problem.conflicts, termination, nullptr};
+  const SolveInput input{*problem.instance, *problem.conflicts, termination, nullptr};
   const SolveResult result = solver->solve(input);
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
@@ -68,13 +65,14 @@ int run(const SolveOptions& o) {
   ValidationResult validation;
   if (result.solved() && o.validate) {
     ValidationOptions vo;
-    vo.edge_check = o.grid.settings().edge_check;
-    validation = validateSolution(problem.instance, result.solution, *problem.geometry, vo);
+    vo.edge_check = problem.edge_check;
+    validation = validateSolution(*problem.instance, result.solution, *problem.geometry, vo);
   }
-  if (result.solved() && !o.plan_out.empty())
-    savePlan(problem.instance, result.solution, o.plan_out);
+  if (result.solved() && !o.plan_out.empty()) {
+    savePlan(*problem.instance, result.solution, o.plan_out);
+  }
 
-  const int r = o.grid.resolution;
+  const double r = problem.cost_unit;
   const long long soc_steps = result.solved() ? sumOfCosts(result.solution) : 0;
   const Timestep span = result.solved() ? makespan(result.solution) : 0;
   const SolveStats& s = result.stats;
@@ -100,18 +98,19 @@ int run(const SolveOptions& o) {
     nlohmann::json params = nlohmann::json::object();
     for (const auto& [k, v] : solver->params()) params[k] = v;
     j["params"] = params;
-    j["map"] = problem.setting->map().name();
-    j["agents"] = o.grid.agents;
-    j["resolution"] = r;
-    j["vertices"] = problem.setting->roadmap()->numVertices();
-    j["edge_check"] = o.grid.edge_check;
+    j[problem.grid ? "map" : "problem"] = problem.name;
+    j["agents"] = problem.instance->size();
+    if (problem.grid) j["resolution"] = problem.resolution;
+    j["vertices"] = problem.vertices;
+    j["build_time_s"] = problem.build_seconds;
+    j["edge_check"] = problem.edge_check == EdgeCheck::Swept ? "swept" : "midpoint";
     j["time_limit_s"] = o.time_limit;
     std::cout << j.dump() << "\n";
   } else {
     std::cout << "status       " << toString(result.status) << "\n";
     if (result.solved()) {
-      std::cout << "soc          " << double(soc_steps) / r << " cells (" << soc_steps
-                << " timesteps)\n"
+      std::cout << "soc          " << double(soc_steps) / r
+                << (problem.grid ? " cells (" : " (") << soc_steps << " timesteps)\n"
                 << "makespan     " << span << " timesteps\n";
       if (o.validate) {
         std::cout << "valid        " << (validation.valid ? "yes" : "NO: " + validation.violation)
@@ -133,9 +132,9 @@ int run(const SolveOptions& o) {
 
 Command addSolveCommand(CLI::App& app) {
   auto o = std::make_shared<SolveOptions>();
-  CLI::App* sub =
-      app.add_subcommand("solve", "Solve a MovingAI instance on the hybrid grid roadmap");
-  addGridOptions(*sub, o->grid);
+  CLI::App* sub = app.add_subcommand(
+      "solve", "Solve a MovingAI instance (hybrid grid roadmap) or a problem file");
+  addProblemOptions(*sub, o->problem);
   std::string names;
   for (const auto& n : solverNames()) names += (names.empty() ? "" : "|") + n;
   sub->add_option("-s,--solver", o->solver, "Solver: " + names)

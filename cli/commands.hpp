@@ -25,5 +25,8 @@ Command addRoadmapCommand(CLI::App& app);
 Command addGenerateCommand(CLI::App& app);
 Command addSolveCommand(CLI::App& app);
 Command addValidateCommand(CLI::App& app);
+Command addExperimentCommand(CLI::App& app);
+Command addMergeCommand(CLI::App& app);
+Command addReportCommand(CLI::App& app);
 
 }  // namespace mrmp::cli

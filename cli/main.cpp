@@ -20,6 +20,9 @@ int main(int argc, char** argv) {
       addGenerateCommand(app),
       addSolveCommand(app),
       addValidateCommand(app),
+      addExperimentCommand(app),
+      addMergeCommand(app),
+      addReportCommand(app),
   };
   try {
     app.parse(argc, argv);

@@ -14,6 +14,11 @@ namespace {
 // robot bodies are shrunk, or touching robots could never be proven apart.
 constexpr double kDistanceSlack = 1e-8;
 
+// Advancement steps per pair of parts before giving up (and reporting a collision, which is
+// conservative). Translations advance along the separating direction in a few steps; the cap only
+// bites for rotating bodies that stay in near-contact for the whole motion.
+constexpr int kMaxSteps = 4096;
+
 bool convex(const Shape& s) { return s.kind != ShapeKind::Mesh; }
 
 // Linear motion of one body over the unit interval.
@@ -37,7 +42,8 @@ bool pairCollides(const detail::FclPart& x, bool x_convex, const Motion& a,
   const double spin = a.spin() + b.spin();
   const double full_rate = std::hypot(wx, wy) + spin;
   double s = 0.0;
-  while (true) {
+  for (int steps = 0;; ++steps) {
+    if (steps == kMaxSteps) return true;
     const fcl::Transform3d ta = a.at(s).isometry();
     const fcl::Transform3d tb = b.at(s).isometry();
     if (detail::partsCollide(x, ta, y, tb)) return true;
@@ -73,6 +79,10 @@ double sweepLength(const RigidBody& body, const Pose2& p0, const Pose2& p1) {
 
 bool sweptCollide(const RigidBody& a, const Pose2& pa0, const Pose2& pa1, const RigidBody& b,
                   const Pose2& pb0, const Pose2& pb1, double min_interval) {
+  // Most colliding motions already collide at one of a few instants: cheaper than advancing.
+  for (double s : {0.0, 1.0, 0.5, 0.25, 0.75}) {
+    if (collide(a, interpolate(pa0, pa1, s), b, interpolate(pb0, pb1, s))) return true;
+  }
   const Motion ma{pa0, pa1, a.planarRadius()};
   const Motion mb{pb0, pb1, b.planarRadius()};
   const auto& xs = a.data().parts;
@@ -93,7 +103,8 @@ bool sweptCollide(const ObstacleSet& obstacles, const RigidBody& body, const Pos
   // Obstacles are many and of any shape: advance with the full speed bound on the clearance.
   const double rate = sweepLength(body, p0, p1);
   double s = 0.0;
-  while (true) {
+  for (int steps = 0;; ++steps) {
+    if (steps == kMaxSteps) return true;
     const Pose2 p = interpolate(p0, p1, s);
     if (obstacles.collides(body, p)) return true;
     if (rate <= 0.0) return false;

@@ -8,7 +8,7 @@
 /// (for convex parts: the approach speed along the separating direction plus the rotational
 /// speeds; otherwise the full relative speed). They cannot miss a collision. They are
 /// conservative: a motion is reported colliding when freedom cannot be proven with steps of at
-/// least `min_interval` of the motion.
+/// least `min_interval` of the motion, or within a bounded number of steps.
 
 #include "geometry/obstacle_set.hpp"
 #include "geometry/pose2.hpp"

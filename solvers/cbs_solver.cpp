@@ -30,13 +30,16 @@ struct Node {
   Constraint constraint;  // unused at the root
   std::uint32_t path;     // index into the path pool (agent = constraint.agent)
   long long cost;
+  std::uint32_t conflicts;  // pairs of agents in conflict
 };
 
 struct Frontier {
   long long cost;
+  std::uint32_t conflicts;
   std::uint32_t node;
   bool operator<(const Frontier& o) const {  // priority_queue: largest first
     if (cost != o.cost) return cost > o.cost;
+    if (conflicts != o.conflicts) return conflicts > o.conflicts;
     return node < o.node;
   }
 };
@@ -53,6 +56,7 @@ SolveResult CbsSolver::solve(const SolveInput& input) {
   std::vector<Path> pool;  // pool[0..n) are the root paths
   ConstraintTable table;
   ConflictAvoidanceTable cat;
+  std::vector<Conflict> found;
 
   // Root: every agent on its own shortest path.
   for (AgentId a = 0; a < n; ++a) {
@@ -66,12 +70,18 @@ SolveResult CbsSolver::solve(const SolveInput& input) {
   }
   long long root_cost = 0;
   for (const Path& p : pool) root_cost += arrivalTime(p);
-  nodes.push_back(Node{kNoParent, Constraint{}, 0, root_cost});
+  std::uint32_t root_conflicts = 0;
+  for (AgentId a = 0; a < n; ++a) {
+    for (AgentId b = a + 1; b < n; ++b) {
+      root_conflicts += input.conflicts.pathsConflict(a, pool[a], b, pool[b]) ? 1 : 0;
+    }
+  }
+  nodes.push_back(Node{kNoParent, Constraint{}, 0, root_cost, root_conflicts});
   SolveStats& stats = session.stats();
   stats.hl_generated = 1;
 
   std::priority_queue<Frontier> open;
-  open.push({root_cost, 0});
+  open.push({root_cost, root_conflicts, 0});
   Solution solution(n);
   std::vector<std::uint32_t> path_of(n);
   std::vector<char> have(n);
@@ -131,9 +141,18 @@ SolveResult CbsSolver::solve(const SolveInput& input) {
       }
       if (r.status != LowLevelStatus::Found) continue;  // this branch has no solution
       const long long cost = nodes[id].cost - arrivalTime(pool[path_of[a]]) + arrivalTime(r.path);
+      // Conflicting pairs of the child: the parent's, with agent a's pairs recounted.
+      const std::uint32_t conflicts = session.timeConflicts([&] {
+        found.clear();
+        input.conflicts.conflictsWith(solution, a, solution[a], found);
+        std::uint32_t k = nodes[id].conflicts - std::uint32_t(found.size());
+        found.clear();
+        input.conflicts.conflictsWith(solution, a, r.path, found);
+        return k + std::uint32_t(found.size());
+      });
       pool.push_back(std::move(r.path));
-      nodes.push_back(Node{id, c, std::uint32_t(pool.size() - 1), cost});
-      open.push({cost, std::uint32_t(nodes.size() - 1)});
+      nodes.push_back(Node{id, c, std::uint32_t(pool.size() - 1), cost, conflicts});
+      open.push({cost, conflicts, std::uint32_t(nodes.size() - 1)});
       ++stats.hl_generated;
     }
   }

@@ -1,0 +1,62 @@
+#pragma once
+/// \file
+/// The conflict model of arbitrary roadmaps (PRMs, heterogeneous teams, multi-timestep edges) as
+/// precomputed conflict tables.
+
+#include <memory>
+#include <vector>
+
+#include "envs/robot_body.hpp"
+#include "mrmp/conflict_checker.hpp"
+#include "mrmp/geometric_model.hpp"
+#include "mrmp/instance.hpp"
+
+namespace mrmp {
+
+/// ConflictChecker for any roadmaps: each agent has its roadmap and robot body, agents of the
+/// same (roadmap, body) pair form a robot type.
+///
+/// A roadmap's places are its vertices, the interior points of its edges at integer timesteps
+/// (for edges longer than one timestep) and its motions over one timestep (waits and edge
+/// sub-steps). For every pair of robot types the constructor finds, with a uniform-grid
+/// broadphase on bounding discs and the robots' geometry (FCL through RobotBody) as the exact
+/// test, which places of one conflict with which places of the other: states by overlap,
+/// motions by overlap at their midpoints (EdgeCheck::Midpoint) or by a conservative continuous
+/// test of the two synchronised motions (EdgeCheck::Swept). Queries then are lookups in sorted
+/// tables. Construction cost grows with the number of places and their density.
+class RoadmapConflictChecker : public ConflictChecker {
+ public:
+  /// `bodies[a]` is agent a's robot body. Throws InputError for a missing roadmap or body.
+  RoadmapConflictChecker(const Instance& instance,
+                         std::vector<std::shared_ptr<const RobotBody>> bodies,
+                         EdgeCheck edge_check = EdgeCheck::Midpoint);
+  ~RoadmapConflictChecker() override;
+
+  std::optional<Conflict> firstConflict(const Solution& solution) const override;
+  void conflictsWith(const Solution& solution, AgentId a, const Path& path_a,
+                     std::vector<Conflict>& out) const override;
+  bool pathsConflict(AgentId a, const Path& pa, AgentId b, const Path& pb) const override;
+  void conflictingStates(AgentId self, const Place& place, AgentId other,
+                         std::vector<Place>& out) const override;
+  void conflictingMotions(AgentId self, const Place& motion, AgentId other,
+                          std::vector<Place>& out) const override;
+
+  /// Number of robot types.
+  int numTypes() const noexcept { return int(types_.size()); }
+  /// Total number of (place, place) conflict entries stored.
+  std::size_t tableEntries() const noexcept;
+
+ private:
+  struct Type;
+  struct Table;
+  const Table& table(AgentId a, AgentId b) const;
+  bool statesHit(AgentId a, const Place& x, AgentId b, const Place& y) const;
+  bool motionsHit(AgentId a, const Place& x, AgentId b, const Place& y) const;
+
+  EdgeCheck edge_check_;
+  std::vector<std::unique_ptr<Type>> types_;
+  std::vector<int> type_of_;
+  std::vector<std::unique_ptr<Table>> tables_;  // types^2, by (type a, type b)
+};
+
+}  // namespace mrmp

@@ -1,0 +1,56 @@
+#pragma once
+/// \file
+/// One instance of a sweep, run in the current process: build, solve, validate, make its row.
+
+#include <atomic>
+#include <memory>
+#include <string>
+
+#include "envs/grid_problem.hpp"
+#include "experiments/child_process.hpp"
+#include "experiments/result_row.hpp"
+#include "experiments/series_schedule.hpp"
+#include "solvers/distance_table.hpp"
+
+namespace mrmp {
+
+/// An instance of a series and its limits.
+struct InstanceTask {
+  const Series* series = nullptr;              ///< the series (must outlive the task)
+  int agents = 0;                              ///< the first `agents` agents of the scenario
+  double time_limit_s = 0.0;                   ///< the solver's deadline
+  EdgeCheck edge_check = EdgeCheck::Midpoint;  ///< recorded in the row (the setting's check)
+  const std::atomic<bool>* stop = nullptr;     ///< optional stop flag for the solver
+};
+
+/// What running an instance gives: its row (without provenance and peak memory) and, for an
+/// error, a one-line message.
+struct InstanceOutcome {
+  ResultRow row;
+  std::string message;
+};
+
+/// The row of `task` with its identity (map, resolution, scenario, algorithm, agents, params,
+/// seed, time limit, edge check) filled in and `status` set; no statistics.
+ResultRow instanceRow(const InstanceTask& task, const std::string& status);
+
+/// Builds the problem of `task` on `setting` and `scenario`, solves it with a new solver and
+/// validates a solution with validateSolution. An instance that cannot be built (InputError) is
+/// an `error` row with the message. std::bad_alloc propagates (the caller records out of
+/// memory). `distances` may be null.
+InstanceOutcome runInstance(const InstanceTask& task, std::shared_ptr<const GridSetting> setting,
+                            const Scenario& scenario, DistanceCache* distances);
+
+/// The outcome of a child process that ran `task` and sent encodeOutcome's text: that outcome
+/// when it exited normally; otherwise a `killed` row (we killed it), an `out_of_memory` row (a
+/// SIGKILL we did not send: the kernel's OOM killer) or a `crash` row (another signal, an exit
+/// code, unreadable output), with the child's wall time. The row's peak_rss_mb is the child's.
+InstanceOutcome childOutcome(const InstanceTask& task, const ChildExit& exit);
+
+/// The outcome as text for a pipe: the CSV line of the row, then the message line.
+std::string encodeOutcome(const InstanceOutcome& outcome);
+
+/// The outcome from encodeOutcome's text. Throws InputError for malformed text.
+InstanceOutcome decodeOutcome(const std::string& text);
+
+}  // namespace mrmp

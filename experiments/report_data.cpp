@@ -1,0 +1,171 @@
+#include "experiments/report_data.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <map>
+#include <set>
+
+#include "experiments/csv_table.hpp"
+#include "experiments/map_topology.hpp"
+#include "mrmp/error.hpp"
+
+namespace mrmp {
+namespace {
+
+int toInt(const CsvTable& t, std::size_t row, std::size_t col) {
+  const std::string& s = t.rows[row][col];
+  try {
+    std::size_t used = 0;
+    const int v = std::stoi(s, &used);
+    if (used == s.size()) return v;
+  } catch (const std::logic_error&) {
+  }
+  throw ParseError(t.file, t.lines[row],
+                   "column " + t.header[col] + ": expected an integer, got '" + s + "'");
+}
+
+double toDouble(const CsvTable& t, std::size_t row, std::size_t col) {
+  const std::string& s = t.rows[row][col];
+  try {
+    std::size_t used = 0;
+    const double v = std::stod(s, &used);
+    if (used == s.size()) return v;
+  } catch (const std::logic_error&) {
+  }
+  throw ParseError(t.file, t.lines[row],
+                   "column " + t.header[col] + ": expected a number, got '" + s + "'");
+}
+
+int solverRank(const std::string& label) {
+  if (label == "cbs") return 0;
+  if (label == "cbswp") return 1;
+  return 2;
+}
+
+}  // namespace
+
+std::string canonicalAlgorithm(const std::string& name, bool study_format) {
+  std::string out = name;
+  for (char& c : out) c = char(std::tolower(static_cast<unsigned char>(c)));
+  if (study_format && out == "pbs") return "cbswp";
+  return out;
+}
+
+std::string solverDisplayName(const std::string& label) {
+  if (label == "cbs") return "CBS";
+  if (label == "cbswp") return "CBSw/P";
+  if (label == "pbs") return "PBS";
+  if (label == "pp") return "PP";
+  return label;
+}
+
+ReportData loadReportData(const std::string& path) {
+  const CsvTable t = readCsv(path);
+  ReportData data;
+  data.source = path;
+  std::size_t col[9];
+  const char* names[9] = {"map_name", "resolution", "scenario",        "algorithm",  "agents",
+                          "time",     "cost",       "evaluated_nodes", "total_nodes"};
+  for (int i = 0; i < 9; ++i) col[i] = t.requireColumn(names[i]);
+  const int status = t.column("status");
+  const int valid = t.column("valid");
+  const int params = t.column("params");
+  const int seed = t.column("seed");
+  data.study_format = status < 0;
+
+  std::set<std::string> seeds;
+  std::map<std::string, std::set<std::string>> params_of;
+  for (const auto& row : t.rows) {
+    if (seed >= 0) seeds.insert(row[std::size_t(seed)]);
+    const std::string algo = canonicalAlgorithm(row[col[3]], data.study_format);
+    params_of[algo].insert(params >= 0 ? row[std::size_t(params)] : "");
+  }
+  std::set<std::string> labels;
+  for (std::size_t i = 0; i < t.rows.size(); ++i) {
+    const auto& row = t.rows[i];
+    ReportRecord r;
+    r.map = row[col[0]];
+    r.resolution = toInt(t, i, col[1]);
+    r.unit = row[col[2]];
+    if (seeds.size() > 1) r.unit += "#" + row[std::size_t(seed)];
+    r.solver = canonicalAlgorithm(row[col[3]], data.study_format);
+    if (params_of[r.solver].size() > 1) r.solver += "[" + row[std::size_t(params)] + "]";
+    r.agents = toInt(t, i, col[4]);
+    r.time_s = row[col[5]].empty() ? 0.0 : toDouble(t, i, col[5]);
+    const bool has_cost = !row[col[6]].empty();
+    if (data.study_format) {
+      r.solved = has_cost;
+    } else {
+      r.solved = row[std::size_t(status)] == "solved";
+      if (r.solved && valid >= 0 && row[std::size_t(valid)] == "false") {
+        r.solved = false;
+        ++data.invalid;
+      }
+    }
+    if (r.solved && has_cost) r.cost = toDouble(t, i, col[6]);
+    labels.insert(r.solver);
+    data.records.push_back(std::move(r));
+  }
+  data.solvers.assign(labels.begin(), labels.end());
+  std::stable_sort(
+      data.solvers.begin(), data.solvers.end(),
+      [](const std::string& a, const std::string& b) { return solverRank(a) < solverRank(b); });
+  return data;
+}
+
+std::vector<std::string> orderedMaps(const ReportData& data) {
+  std::set<std::string> maps;
+  for (const ReportRecord& r : data.records) maps.insert(r.map);
+  std::vector<std::string> out(maps.begin(), maps.end());
+  const auto& groups = topologyGroups();
+  const auto rank = [&](const std::string& m) {
+    return std::find(groups.begin(), groups.end(), topologyGroup(m)) - groups.begin();
+  };
+  std::stable_sort(out.begin(), out.end(),
+                   [&](const std::string& a, const std::string& b) { return rank(a) < rank(b); });
+  return out;
+}
+
+std::vector<SummaryRow> summarize(const ReportData& data, const VertexCount& vertices) {
+  // (map, r) -> scenarios present; (map, r, solver) -> scenario -> largest count solved.
+  std::map<std::pair<std::string, int>, std::set<std::string>> present;
+  std::map<std::pair<std::string, int>, std::map<std::string, std::map<std::string, int>>> best;
+  std::map<std::pair<std::string, int>, std::map<std::string, std::size_t>> solved;
+  for (const ReportRecord& r : data.records) {
+    const auto key = std::make_pair(r.map, r.resolution);
+    present[key].insert(r.unit);
+    if (!r.solved) continue;
+    int& b = best[key][r.solver][r.unit];
+    b = std::max(b, r.agents);
+    ++solved[key][r.solver];
+  }
+  std::vector<SummaryRow> out;
+  for (const std::string& map : orderedMaps(data)) {
+    for (auto it = present.lower_bound({map, 0}); it != present.end() && it->first.first == map;
+         ++it) {
+      const int r = it->first.second;
+      const std::optional<std::size_t> n = vertices ? vertices(map, r) : std::nullopt;
+      for (const std::string& solver : data.solvers) {
+        SummaryRow row;
+        row.map = map;
+        row.resolution = r;
+        row.vertices = n;
+        row.algorithm = solver;
+        const auto& by_unit = best[it->first][solver];
+        bool first = true;
+        for (const std::string& unit : it->second) {
+          const auto u = by_unit.find(unit);
+          const int k = u == by_unit.end() ? 0 : u->second;
+          row.min_agents = first ? k : std::min(row.min_agents, k);
+          row.max_agents = std::max(row.max_agents, k);
+          first = false;
+        }
+        row.instances_solved = solved[it->first][solver];
+        out.push_back(std::move(row));
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace mrmp

@@ -1,0 +1,74 @@
+#pragma once
+/// \file
+/// A results CSV as the report sees it, and its Table II style summary.
+
+#include <cstddef>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace mrmp {
+
+/// One instance row of a results file.
+struct ReportRecord {
+  std::string map;
+  int resolution = 1;
+  std::string unit;    ///< the scenario id (with "#seed" when the file has several seeds)
+  std::string solver;  ///< solver label (see ReportData::solvers)
+  int agents = 0;
+  bool solved = false;  ///< solved, with a solution not found invalid
+  double time_s = 0.0;
+  std::optional<double> cost;  ///< sum of costs in cell units, when solved
+};
+
+/// The rows of a results file.
+struct ReportData {
+  std::string source;         ///< the CSV file
+  bool study_format = false;  ///< no status column: the study's own data (only solved rows)
+  std::vector<ReportRecord> records;
+  /// Solver labels: the canonical algorithm name (cbs, cbswp...), with "[params]" appended when
+  /// one algorithm ran with several parameter sets; cbs and cbswp first, then by name.
+  std::vector<std::string> solvers;
+  std::size_t invalid = 0;  ///< solved rows with valid=false (counted as not solved)
+};
+
+/// Lower-case `name`; in the study's format "pbs" (its name for CBSw/P) becomes "cbswp". Our
+/// own results keep their registry names (where pbs is depth-first Priority-Based Search).
+std::string canonicalAlgorithm(const std::string& name, bool study_format);
+
+/// How figures and tables name a solver label: cbs -> CBS, cbswp -> CBSw/P, pbs -> PBS,
+/// pp -> PP; other labels unchanged.
+std::string solverDisplayName(const std::string& label);
+
+/// Reads a results CSV with at least the study's nine columns (map_name, resolution, scenario,
+/// algorithm, agents, time, cost, evaluated_nodes, total_nodes). A row is solved when its status
+/// is solved and valid is not false (files with a status column) or when it has a cost (the
+/// study's files). Throws ParseError naming the file, line and column for a missing column or a
+/// malformed value.
+ReportData loadReportData(const std::string& path);
+
+/// One line of the summary: a (map, resolution, solver) of Table II.
+struct SummaryRow {
+  std::string map;
+  int resolution = 1;
+  std::optional<std::size_t> vertices;  ///< roadmap vertices, when the map is at hand
+  std::string algorithm;                ///< solver label
+  int min_agents = 0;  ///< smallest over the scenarios present of the largest count solved
+  int max_agents = 0;  ///< largest count solved in any scenario
+  std::size_t instances_solved = 0;
+};
+
+/// Roadmap vertex count of (map, resolution), or nullopt when unknown.
+using VertexCount = std::function<std::optional<std::size_t>(const std::string&, int)>;
+
+/// The maps of `data` in the study's group order (empty, random, narrow, cities, games,
+/// other), by name within a group.
+std::vector<std::string> orderedMaps(const ReportData& data);
+
+/// The summary of every (map, resolution) and solver. A scenario is present at (map, r) when any
+/// row of any solver has it; a present scenario without a solved row of a solver counts 0 for
+/// that solver (the study's files list only solved instances).
+std::vector<SummaryRow> summarize(const ReportData& data, const VertexCount& vertices);
+
+}  // namespace mrmp

@@ -1,0 +1,71 @@
+#pragma once
+/// \file
+/// One row of a sweep's results.csv: the study's nine columns, then our statistics and
+/// provenance.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace mrmp {
+
+/// Statuses of a row beyond the solver's own (solved, timeout, infeasible, node_limit,
+/// interrupted).
+namespace row_status {
+inline constexpr const char* kError = "error";                ///< the instance could not be built
+inline constexpr const char* kCrash = "crash";                ///< the child died of a signal
+inline constexpr const char* kKilled = "killed";              ///< overran its time limit: killed
+inline constexpr const char* kOutOfMemory = "out_of_memory";  ///< hit its memory limit
+}  // namespace row_status
+
+/// One instance's outcome, as written to results.csv.
+struct ResultRow {
+  std::string map_name;  ///< map file stem
+  int resolution = 1;
+  int scenario = 1;
+  std::string algorithm;  ///< solver registry name
+  int agents = 0;
+  double time_s = 0.0;                 ///< solver runtime (wall time of the child if it died)
+  std::optional<double> cost;          ///< sum of costs in cell units (soc_steps / r)
+  std::uint64_t evaluated_nodes = 0;   ///< high-level nodes expanded
+  std::uint64_t total_nodes = 0;       ///< high-level nodes generated
+  std::string status;                  ///< toString(SolveStatus) or a row_status
+  std::optional<long long> soc_steps;  ///< sum of costs in timesteps
+  std::optional<long long> makespan;   ///< timesteps
+  std::uint64_t ll_searches = 0;
+  std::uint64_t ll_expanded = 0;
+  std::uint64_t ll_generated = 0;
+  double low_level_s = 0.0;
+  double conflicts_s = 0.0;
+  double peak_rss_mb = 0.0;   ///< the instance process's peak resident set
+  std::optional<bool> valid;  ///< validateSolution's verdict, for solved instances
+  std::string params;         ///< "k=v;k=v"
+  std::uint64_t seed = 1;
+  double time_limit = 0.0;  ///< seconds
+  std::string edge_check;   ///< midpoint or swept
+  std::string git_revision;
+  std::string host;
+  std::string timestamp;  ///< UTC, ISO 8601
+
+  /// Whether the instance was solved.
+  bool solved() const noexcept { return status == "solved"; }
+};
+
+/// The column names, in file order: map_name, resolution, scenario, algorithm, agents, time,
+/// cost, evaluated_nodes, total_nodes, status, soc_steps, makespan, ll_searches, ll_expanded,
+/// ll_generated, low_level_s, conflicts_s, peak_rss_mb, valid, params, seed, time_limit,
+/// edge_check, git_revision, host, timestamp.
+const std::vector<std::string>& resultColumns();
+
+/// The row's fields, in resultColumns() order (empty fields for absent values).
+std::vector<std::string> toFields(const ResultRow& row);
+
+/// The row of `fields` (resultColumns() order). Throws InputError for a bad field count or a
+/// malformed number, naming the column.
+ResultRow rowFromFields(const std::vector<std::string>& fields);
+
+/// The series key of `row` (see Series::key).
+std::string rowSeriesKey(const ResultRow& row);
+
+}  // namespace mrmp

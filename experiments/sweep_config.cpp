@@ -1,0 +1,355 @@
+#include "experiments/sweep_config.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <map>
+
+#include "mrmp/error.hpp"
+#include "solvers/solver_registry.hpp"
+
+namespace mrmp {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// Turns YAML nodes into checked values; every error names the file, line and key.
+class Reader {
+ public:
+  Reader(std::string source, fs::path base_dir, const VariableLookup& variables,
+         std::set<std::string>& used)
+      : source_(std::move(source)), base_(std::move(base_dir)), vars_(variables), used_(used) {}
+
+  [[noreturn]] void fail(const YAML::Node& node, const std::string& key,
+                         const std::string& message) const {
+    const int line = node.Mark().line >= 0 ? node.Mark().line + 1 : 0;
+    throw ParseError(source_, line, key + ": " + message);
+  }
+
+  std::string text(const YAML::Node& node, const std::string& key) const {
+    if (!node.IsScalar()) fail(node, key, "expected a string");
+    return node.Scalar();
+  }
+
+  long long integer(const YAML::Node& node, const std::string& key, long long lo,
+                    long long hi) const {
+    const std::string s = text(node, key);
+    long long v = 0;
+    std::size_t used = 0;
+    try {
+      v = std::stoll(s, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != s.size()) fail(node, key, "expected an integer, got '" + s + "'");
+    if (v < lo || v > hi) {
+      fail(node, key,
+           "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + s);
+    }
+    return v;
+  }
+
+  double number(const YAML::Node& node, const std::string& key) const {
+    const std::string s = text(node, key);
+    double v = 0.0;
+    std::size_t used = 0;
+    try {
+      v = std::stod(s, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != s.size() || !std::isfinite(v)) {
+      fail(node, key, "expected a number, got '" + s + "'");
+    }
+    return v;
+  }
+
+  std::vector<YAML::Node> list(const YAML::Node& node, const std::string& key) const {
+    if (!node.IsSequence() || node.size() == 0) fail(node, key, "expected a non-empty list");
+    return std::vector<YAML::Node>(node.begin(), node.end());
+  }
+
+  /// The (key, value) pairs of a map node, checked against `allowed`.
+  std::vector<std::pair<std::string, YAML::Node>> entries(
+      const YAML::Node& node, const std::string& key,
+      const std::vector<std::string>& allowed) const {
+    if (!node.IsMap()) fail(node, key, "expected a map");
+    std::vector<std::pair<std::string, YAML::Node>> out;
+    for (const auto& kv : node) {
+      const std::string name = text(kv.first, key);
+      const std::string full = key.empty() ? name : key + "." + name;
+      if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
+        std::string known;
+        for (const auto& a : allowed) known += (known.empty() ? "" : ", ") + a;
+        fail(kv.first, full, "unknown key (known: " + known + ")");
+      }
+      for (const auto& seen : out) {
+        if (seen.first == name) fail(kv.first, full, "given twice");
+      }
+      out.emplace_back(name, kv.second);
+    }
+    return out;
+  }
+
+  /// A path with ${NAME} / ${NAME:-default} expanded, resolved against the sweep file's folder.
+  fs::path path(const YAML::Node& node, const std::string& key) const {
+    const std::string raw = text(node, key);
+    std::string out;
+    for (std::size_t i = 0; i < raw.size(); ++i) {
+      if (raw.compare(i, 2, "${") != 0) {
+        out += raw[i];
+        continue;
+      }
+      const std::size_t close = raw.find('}', i);
+      if (close == std::string::npos) fail(node, key, "unterminated '${' in '" + raw + "'");
+      const std::string body = raw.substr(i + 2, close - i - 2);
+      const std::size_t dash = body.find(":-");
+      const std::string name = body.substr(0, dash);
+      const bool ok = !name.empty() && !std::isdigit(static_cast<unsigned char>(name[0])) &&
+                      std::all_of(name.begin(), name.end(), [](char c) {
+                        return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+                      });
+      if (!ok) fail(node, key, "bad variable name '${" + body + "}'");
+      used_.insert(name);
+      const std::optional<std::string> value = vars_(name);
+      if (value && !value->empty()) {
+        out += *value;
+      } else if (dash != std::string::npos) {
+        out += body.substr(dash + 2);
+      } else {
+        fail(node, key, "variable ${" + name + "} is not defined");
+      }
+      i = close;
+    }
+    if (out.empty()) fail(node, key, "empty path");
+    const fs::path p(out);
+    return (p.is_absolute() ? p : base_ / p).lexically_normal();
+  }
+
+ private:
+  std::string source_;
+  fs::path base_;
+  const VariableLookup& vars_;
+  std::set<std::string>& used_;
+};
+
+void readMaps(const Reader& r, const YAML::Node& node, SweepConfig& c) {
+  std::map<std::string, std::string> by_name;
+  const auto items = r.list(node, "maps");
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const std::string key = "maps[" + std::to_string(i) + "]";
+    const fs::path p = r.path(items[i], key);
+    std::vector<fs::path> files;
+    if (fs::is_directory(p)) {
+      for (const auto& e : fs::directory_iterator(p)) {
+        if (e.is_regular_file() && e.path().extension() == ".map") files.push_back(e.path());
+      }
+      if (files.empty()) r.fail(items[i], key, "no .map files in " + p.string());
+    } else if (fs::is_regular_file(p) && p.extension() == ".map") {
+      files.push_back(p);
+    } else {
+      r.fail(items[i], key, "no such .map file or directory: " + p.string());
+    }
+    for (const auto& f : files) {
+      const std::string name = f.stem().string();
+      const auto [it, fresh] = by_name.emplace(name, f.string());
+      if (!fresh && it->second != f.string()) {
+        r.fail(items[i], key,
+               "two maps named '" + name + "': " + it->second + " and " + f.string());
+      }
+    }
+  }
+  for (const auto& [name, file] : by_name) c.maps.push_back(file);
+}
+
+void readScenarios(const Reader& r, const YAML::Node& node, SweepConfig& c) {
+  bool has_dir = false;
+  for (const auto& [k, v] : r.entries(node, "scenarios", {"dir", "ids"})) {
+    if (k == "dir") {
+      c.scenario_dir = r.path(v, "scenarios.dir").string();
+      has_dir = true;
+      if (!fs::is_directory(c.scenario_dir)) {
+        r.fail(v, "scenarios.dir", "no such directory: " + c.scenario_dir);
+      }
+    } else {
+      for (const auto& item : r.list(v, "scenarios.ids")) {
+        c.scenario_ids.push_back(int(r.integer(item, "scenarios.ids", 1, 1000000)));
+      }
+    }
+  }
+  if (!has_dir) r.fail(node, "scenarios.dir", "required");
+  if (c.scenario_ids.empty()) r.fail(node, "scenarios.ids", "required");
+  std::sort(c.scenario_ids.begin(), c.scenario_ids.end());
+  if (std::adjacent_find(c.scenario_ids.begin(), c.scenario_ids.end()) != c.scenario_ids.end()) {
+    r.fail(node, "scenarios.ids", "duplicate id");
+  }
+}
+
+void readSolvers(const Reader& r, const YAML::Node& node, SweepConfig& c) {
+  const auto items = r.list(node, "solvers");
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const std::string key = "solvers[" + std::to_string(i) + "]";
+    SolverSpec spec;
+    if (items[i].IsScalar()) {
+      spec.name = r.text(items[i], key);
+    } else {
+      for (const auto& [k, v] : r.entries(items[i], key, {"name", "params"})) {
+        if (k == "name") {
+          spec.name = r.text(v, key + ".name");
+        } else {
+          for (const auto& [pk, pv] : r.entries(v, key + ".params", {})) {
+            spec.params.emplace_back(pk, r.text(pv, key + ".params." + pk));
+          }
+        }
+      }
+      if (spec.name.empty()) r.fail(items[i], key + ".name", "required");
+    }
+    try {
+      const auto solver = makeSolver(spec.name, spec.params);
+      for (const auto& [k, v] : solver->params()) spec.takes_seed = spec.takes_seed || k == "seed";
+    } catch (const InputError& e) {
+      r.fail(items[i], key, e.what());
+    }
+    for (const auto& [k, v] : spec.params) {
+      if (k == "seed") r.fail(items[i], key + ".params.seed", "set it with 'seeds:' instead");
+    }
+    for (const SolverSpec& other : c.solvers) {
+      if (other.name == spec.name && other.params == spec.params) {
+        r.fail(items[i], key, "the same solver and parameters are listed twice");
+      }
+    }
+    c.solvers.push_back(std::move(spec));
+  }
+}
+
+void readAgents(const Reader& r, const YAML::Node& node, AgentSchedule& a) {
+  constexpr long long kMax = 1000000;
+  if (node.IsSequence()) {
+    a.until_failure = false;
+    for (const auto& item : r.list(node, "agents")) {
+      const int k = int(r.integer(item, "agents", 1, kMax));
+      if (std::find(a.counts.begin(), a.counts.end(), k) != a.counts.end()) {
+        r.fail(item, "agents", "count " + std::to_string(k) + " listed twice");
+      }
+      a.counts.push_back(k);
+    }
+    return;
+  }
+  if (!node.IsMap()) r.fail(node, "agents", "expected {start, step[, max]} or a list of counts");
+  a.until_failure = true;
+  for (const auto& [k, v] : r.entries(node, "agents", {"start", "step", "max"})) {
+    const int value = int(r.integer(v, "agents." + k, 1, kMax));
+    (k == "start" ? a.start : k == "step" ? a.step : a.max) = value;
+  }
+  if (a.max != 0 && a.max < a.start) r.fail(node, "agents.max", "smaller than agents.start");
+}
+
+}  // namespace
+
+std::string SweepConfig::scenarioFile(const std::string& map_name, int id) const {
+  return (fs::path(scenario_dir) / (map_name + "-random-" + std::to_string(id) + ".scen")).string();
+}
+
+VariableLookup environmentVariables() {
+  return [](const std::string& name) -> std::optional<std::string> {
+    const char* v = std::getenv(name.c_str());
+    if (v == nullptr) return std::nullopt;
+    return std::string(v);
+  };
+}
+
+SweepConfig parseSweepConfig(const std::string& yaml, const std::string& source,
+                             const std::string& base_dir, const VariableLookup& variables) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml);
+  } catch (const YAML::Exception& e) {
+    throw ParseError(source, e.mark.line >= 0 ? e.mark.line + 1 : 0, e.msg);
+  }
+  SweepConfig c;
+  c.source = source;
+  c.name = fs::path(source).stem().string();
+  const Reader r(source, fs::absolute(base_dir), variables, c.variables);
+  if (!root.IsMap()) r.fail(root, "(top level)", "expected a map of keys");
+  const std::vector<std::string> required = {"maps",    "scenarios", "resolutions",
+                                             "solvers", "agents",    "time_limit"};
+  const auto top = r.entries(root, "",
+                             {"name", "maps", "scenarios", "resolutions", "solvers", "agents",
+                              "time_limit", "memory_limit_mb", "seeds", "edge_check", "footprint"});
+  for (const auto& need : required) {
+    const bool present =
+        std::any_of(top.begin(), top.end(), [&](const auto& kv) { return kv.first == need; });
+    if (!present) r.fail(root, need, "required");
+  }
+  for (const auto& [k, v] : top) {
+    if (k == "name") {
+      c.name = r.text(v, k);
+    } else if (k == "maps") {
+      readMaps(r, v, c);
+    } else if (k == "scenarios") {
+      readScenarios(r, v, c);
+    } else if (k == "resolutions") {
+      for (const auto& item : r.list(v, k)) c.resolutions.push_back(int(r.integer(item, k, 1, 64)));
+      std::sort(c.resolutions.begin(), c.resolutions.end());
+      if (std::adjacent_find(c.resolutions.begin(), c.resolutions.end()) != c.resolutions.end()) {
+        r.fail(v, k, "duplicate resolution");
+      }
+    } else if (k == "solvers") {
+      readSolvers(r, v, c);
+    } else if (k == "agents") {
+      readAgents(r, v, c.agents);
+    } else if (k == "time_limit") {
+      c.time_limit_s = r.number(v, k);
+      if (c.time_limit_s <= 0 || c.time_limit_s > 1e7) r.fail(v, k, "must be in (0, 1e7] seconds");
+    } else if (k == "memory_limit_mb") {
+      c.memory_limit_mb = std::size_t(r.integer(v, k, 1, 1LL << 30));
+    } else if (k == "seeds") {
+      c.seeds.clear();
+      for (const auto& item : r.list(v, k)) {
+        const auto s = std::uint64_t(r.integer(item, k, 0, std::numeric_limits<long long>::max()));
+        if (std::find(c.seeds.begin(), c.seeds.end(), s) != c.seeds.end()) {
+          r.fail(item, k, "seed " + std::to_string(s) + " listed twice");
+        }
+        c.seeds.push_back(s);
+      }
+    } else if (k == "edge_check") {
+      const std::string e = r.text(v, k);
+      if (e != "midpoint" && e != "swept")
+        r.fail(v, k, "must be midpoint or swept, got '" + e + "'");
+      c.edge_check = e == "swept" ? EdgeCheck::Swept : EdgeCheck::Midpoint;
+    } else {
+      c.footprint = r.number(v, k);
+      const double milli = c.footprint * 1000.0;
+      if (c.footprint <= 0 || c.footprint > 1 || std::abs(milli - std::round(milli)) > 1e-6) {
+        r.fail(v, k, "must be in (0, 1] cells, a multiple of 0.001");
+      }
+    }
+  }
+  for (const auto& map : c.maps) {
+    const std::string name = fs::path(map).stem().string();
+    for (const int id : c.scenario_ids) {
+      const std::string scen = c.scenarioFile(name, id);
+      if (!fs::is_regular_file(scen)) {
+        r.fail(root["scenarios"], "scenarios", "missing scenario file " + scen);
+      }
+    }
+  }
+  return c;
+}
+
+SweepConfig loadSweepConfig(const std::string& path, const VariableLookup& variables) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ParseError(path, 0, "cannot open sweep file");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const fs::path base = fs::absolute(path).parent_path();
+  return parseSweepConfig(text, path, base.string(), variables);
+}
+
+}  // namespace mrmp

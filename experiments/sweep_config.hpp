@@ -1,0 +1,75 @@
+#pragma once
+/// \file
+/// The sweep file: which maps, scenarios, resolutions, solvers and agent counts an experiment
+/// runs, and under which limits (the founding study's protocol as data).
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "mrmp/geometric_model.hpp"
+#include "mrmp/params.hpp"
+
+namespace mrmp {
+
+/// A solver of the sweep: a registry name and the parameters set in the sweep file.
+struct SolverSpec {
+  std::string name;  ///< registry name (cbs, cbswp, pbs, pp)
+  ParamList params;  ///< parameters as written in the sweep file (the seed is added per series)
+  bool takes_seed = false;  ///< whether the solver has a "seed" parameter
+};
+
+/// Which agent counts a series (map, resolution, scenario, solver, seed) runs.
+struct AgentSchedule {
+  /// true: start, start + step, ... up to `max` until the first count not solved (the study's
+  /// protocol); false: every count of `counts`.
+  bool until_failure = true;
+  int start = 4;            ///< first count (until_failure)
+  int step = 4;             ///< increment (until_failure)
+  int max = 0;              ///< largest count, 0 for no bound (until_failure)
+  std::vector<int> counts;  ///< the explicit counts (!until_failure), in file order
+};
+
+/// A parsed and checked sweep file. Every path is absolute or relative to the working directory.
+struct SweepConfig {
+  std::string source;                   ///< the sweep file
+  std::string name;                     ///< `name:`, default the file's stem
+  std::vector<std::string> maps;        ///< .map files, sorted by map name (file stem)
+  std::string scenario_dir;             ///< folder of <map>-random-<id>.scen
+  std::vector<int> scenario_ids;        ///< scenario ids, ascending
+  std::vector<int> resolutions;         ///< ascending
+  std::vector<SolverSpec> solvers;      ///< in file order
+  AgentSchedule agents;                 ///< agent counts of every series
+  double time_limit_s = 0.0;            ///< per instance
+  std::size_t memory_limit_mb = 4096;   ///< per instance (address space of its process)
+  std::vector<std::uint64_t> seeds{1};  ///< one series per seed
+  EdgeCheck edge_check = EdgeCheck::Midpoint;
+  double footprint = 0.5;           ///< side of the square robot, in cells
+  std::set<std::string> variables;  ///< the ${NAME} variables the file uses
+
+  /// The scenario file of `map_name` and `id`: <scenario_dir>/<map_name>-random-<id>.scen.
+  std::string scenarioFile(const std::string& map_name, int id) const;
+};
+
+/// Looks up a ${NAME} variable: its value, or nullopt when undefined.
+using VariableLookup = std::function<std::optional<std::string>(const std::string& name)>;
+
+/// The process environment as a VariableLookup.
+VariableLookup environmentVariables();
+
+/// Parses `yaml` (the text of sweep file `source`). Relative paths resolve against `base_dir`.
+/// Strings in `maps` and `scenarios.dir` may use ${NAME} or ${NAME:-default}, expanded through
+/// `variables`. Checks everything up front: every map, scenario file, solver name and solver
+/// parameter must exist. Throws ParseError naming the file, line and key for any unknown key,
+/// missing key or bad value.
+SweepConfig parseSweepConfig(const std::string& yaml, const std::string& source,
+                             const std::string& base_dir, const VariableLookup& variables);
+
+/// Reads and parses sweep file `path` (relative paths resolve against its folder).
+SweepConfig loadSweepConfig(const std::string& path, const VariableLookup& variables);
+
+}  // namespace mrmp

@@ -1,0 +1,366 @@
+#include "experiments/sweep_runner.hpp"
+
+#include <poll.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <climits>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <new>
+
+#include "envs/movingai.hpp"
+#include "experiments/child_process.hpp"
+#include "experiments/csv_table.hpp"
+#include "experiments/instance_runner.hpp"
+#include "experiments/results_file.hpp"
+#include "mrmp/error.hpp"
+
+namespace mrmp {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+/// A child still running this long after its time limit is killed.
+double killAfter(double time_limit_s) { return 2.0 * time_limit_s + 5.0; }
+
+/// A series and what is known about it.
+struct SeriesState {
+  const Series* series = nullptr;
+  SeriesOutcomes outcomes;
+  std::set<int> running;
+  int available = INT_MAX;  ///< scenario agents, known once loaded
+  bool loaded = false;
+  bool finished = false;
+};
+
+/// An instance running in a child.
+struct RunningInstance {
+  std::size_t series = 0;
+  InstanceTask task;
+  std::unique_ptr<ChildProcess> child;
+};
+
+/// The shared, per-(map, resolution, scenario) distance tables and their size.
+struct CacheEntry {
+  DistanceCache cache;
+  std::size_t bytes = 0;
+};
+
+std::string describe(const Series& s, int agents) {
+  return s.map_name + " r=" + std::to_string(s.resolution) + " scenario " +
+         std::to_string(s.scenario) + " " + s.solver + " (" + s.params_text + ") " +
+         std::to_string(agents) + " agents";
+}
+
+/// Writes DIR/maps.csv: the map files of this sweep and of earlier runs into the same folder.
+void writeMapList(const SweepConfig& config, const fs::path& dir) {
+  const std::string path = (dir / "maps.csv").string();
+  CsvTable table;
+  table.header = {"map_name", "map_file", "footprint"};
+  std::map<std::string, std::vector<std::string>> rows;
+  if (fs::exists(path)) {
+    const CsvTable old = readCsv(path);
+    if (old.header == table.header) {
+      for (const auto& row : old.rows) rows[row[0]] = row;
+    }
+  }
+  char footprint[32];
+  std::snprintf(footprint, sizeof footprint, "%g", config.footprint);
+  for (const std::string& map : config.maps) {
+    const std::string name = fs::path(map).stem().string();
+    rows[name] = {name, fs::absolute(map).string(), footprint};
+  }
+  for (auto& [name, row] : rows) table.rows.push_back(row);
+  writeCsv(table, path);
+}
+
+class SweepRun {
+ public:
+  SweepRun(const SweepConfig& config, const SweepOptions& options)
+      : config_(config), options_(options), start_(Clock::now()) {}
+
+  SweepOutcome run() {
+    if (options_.jobs < 1) throw InputError("jobs must be at least 1");
+    std::error_code ec;
+    fs::create_directories(options_.out_dir, ec);
+    if (ec) throw InputError(options_.out_dir + ": cannot create folder (" + ec.message() + ")");
+    writeMapList(config_, options_.out_dir);
+    ResultsFile file((fs::path(options_.out_dir) / "results.csv").string());
+    file_ = &file;
+    series_ = shardSeries(planSeries(config_), options_.shard);
+    initStates();
+    progress_.series = series_.size();
+    while (true) {
+      if (stopRequested()) {
+        stopAll();
+        break;
+      }
+      schedule();
+      if (running_.empty()) break;
+      report();
+      waitForChildren();
+      collect();
+    }
+    report();
+    SweepOutcome out;
+    out.progress = progress_;
+    out.interrupted = interrupted_;
+    out.results_file = file.path();
+    return out;
+  }
+
+ private:
+  bool stopRequested() const { return options_.stop && options_.stop->load(); }
+
+  void initStates() {
+    std::map<std::string, std::size_t> index;
+    states_.resize(series_.size());
+    for (std::size_t i = 0; i < series_.size(); ++i) {
+      states_[i].series = &series_[i];
+      index[series_[i].key()] = i;
+      ++users_[settingKey(series_[i])];
+      ++users_[series_[i].scenario_file];
+      ++users_[cacheKey(series_[i])];
+    }
+    for (const ResultRow& row : file_->existing()) {
+      const auto it = index.find(rowSeriesKey(row));
+      if (it == index.end()) continue;
+      states_[it->second].outcomes[row.agents] = row.solved();
+      ++progress_.skipped;
+    }
+  }
+
+  static std::string settingKey(const Series& s) {
+    return s.map_file + "|" + std::to_string(s.resolution);
+  }
+  static std::string cacheKey(const Series& s) { return settingKey(s) + "|" + s.scenario_file; }
+
+  /// Loads the scenario and roadmap of a series (shared with the other series using them).
+  void load(SeriesState& st) {
+    const Series& s = *st.series;
+    auto& scenario = scenarios_[s.scenario_file];
+    if (!scenario) {
+      scenario = std::make_shared<const Scenario>(loadMovingAiScenario(s.scenario_file));
+    }
+    auto& setting = settings_[settingKey(s)];
+    if (!setting) {
+      GridSettings gs;
+      gs.resolution = s.resolution;
+      gs.footprint = config_.footprint;
+      gs.edge_check = config_.edge_check;
+      setting = std::make_shared<const GridSetting>(loadMovingAiMap(s.map_file), gs);
+    }
+    auto& cache = caches_[cacheKey(s)];
+    if (!cache) cache = std::make_unique<CacheEntry>();
+    st.available = int(scenario->entries.size());
+    st.loaded = true;
+  }
+
+  /// Drops what only finished series used.
+  void release(const Series& s) {
+    if (--users_[settingKey(s)] == 0) settings_.erase(settingKey(s));
+    if (--users_[s.scenario_file] == 0) scenarios_.erase(s.scenario_file);
+    if (--users_[cacheKey(s)] == 0) {
+      const auto it = caches_.find(cacheKey(s));
+      if (it != caches_.end()) {
+        cache_bytes_ -= it->second->bytes;
+        caches_.erase(it);
+      }
+    }
+  }
+
+  /// Starts instances, earliest series first, until every job slot is busy.
+  void schedule() {
+    for (std::size_t i = first_open_; i < states_.size(); ++i) {
+      if (running_.size() >= std::size_t(options_.jobs)) return;
+      SeriesState& st = states_[i];
+      if (st.finished) {
+        if (i == first_open_) ++first_open_;
+        continue;
+      }
+      if (!st.loaded && seriesFinished(config_.agents, st.outcomes, st.running, st.available)) {
+        finish(st, i);
+        continue;
+      }
+      if (!st.loaded) load(st);
+      const auto counts = runnableCounts(config_.agents, st.outcomes, st.running, st.available);
+      if (counts.empty() && st.running.empty()) {
+        finish(st, i);
+        continue;
+      }
+      for (const int k : counts) {
+        if (running_.size() >= std::size_t(options_.jobs)) return;
+        launch(i, k);
+      }
+    }
+  }
+
+  void finish(SeriesState& st, std::size_t i) {
+    st.finished = true;
+    release(*st.series);
+    if (i == first_open_) ++first_open_;
+  }
+
+  /// Computes the goals' distance tables in the parent, so every child inherits them.
+  void precomputeDistances(const Series& s, int agents) {
+    const GridSetting& setting = *settings_.at(settingKey(s));
+    CacheEntry& entry = *caches_.at(cacheKey(s));
+    const Scenario& scenario = *scenarios_.at(s.scenario_file);
+    const std::size_t table_bytes = setting.roadmap()->numVertices() * sizeof(Timestep);
+    const std::size_t budget = config_.memory_limit_mb * (std::size_t(1) << 20) / 4;
+    for (int a = 0; a < agents && a < int(scenario.entries.size()); ++a) {
+      if (cache_bytes_ + table_bytes > budget) return;
+      const ScenarioEntry& e = scenario.entries[std::size_t(a)];
+      if (!setting.map().passable(e.goal_x, e.goal_y)) continue;
+      const VertexId goal = setting.grid().cellVertex(e.goal_x, e.goal_y);
+      if (goal == kNoVertex) continue;
+      const std::size_t before = entry.cache.size();
+      entry.cache.get(*setting.roadmap(), goal);
+      if (entry.cache.size() != before) {
+        entry.bytes += table_bytes;
+        cache_bytes_ += table_bytes;
+      }
+    }
+  }
+
+  void launch(std::size_t i, int agents) {
+    SeriesState& st = states_[i];
+    const Series& s = *st.series;
+    precomputeDistances(s, agents);
+    RunningInstance r;
+    r.series = i;
+    r.task.series = &s;
+    r.task.agents = agents;
+    r.task.time_limit_s = config_.time_limit_s;
+    r.task.edge_check = config_.edge_check;
+    const auto setting = settings_.at(settingKey(s));
+    const Scenario* scenario = scenarios_.at(s.scenario_file).get();
+    DistanceCache* cache = &caches_.at(cacheKey(s))->cache;
+    const InstanceTask task = r.task;
+    const std::size_t limit = config_.memory_limit_mb * (std::size_t(1) << 20);
+    r.child = std::make_unique<ChildProcess>([task, setting, scenario, cache, limit]() {
+      const auto t0 = Clock::now();
+      InstanceOutcome out;
+      AddressSpaceLimit memory(limit);
+      try {
+        out = runInstance(task, setting, *scenario, cache);
+      } catch (const std::bad_alloc&) {
+        memory.release();
+        out = InstanceOutcome{instanceRow(task, row_status::kOutOfMemory),
+                              "out of memory (limit " + std::to_string(limit >> 20) + " MB)"};
+        out.row.time_s = std::chrono::duration<double>(Clock::now() - t0).count();
+      }
+      memory.release();
+      return encodeOutcome(out);
+    });
+    st.running.insert(agents);
+    running_.push_back(std::move(r));
+  }
+
+  void waitForChildren() {
+    std::vector<pollfd> fds;
+    double next_deadline = 0.25;
+    for (const RunningInstance& r : running_) {
+      if (r.child->fd() >= 0) fds.push_back(pollfd{r.child->fd(), POLLIN, 0});
+      next_deadline = std::min(next_deadline, killAfter(r.task.time_limit_s) - r.child->elapsed());
+    }
+    const int timeout_ms = int(std::max(0.0, next_deadline) * 1000.0) + 1;
+    if (::poll(fds.data(), fds.size(), timeout_ms) < 0 && errno != EINTR) {
+      throw InputError(std::string("poll failed: ") + std::strerror(errno));
+    }
+  }
+
+  /// Reaps finished children, kills overrunning ones, records their rows.
+  void collect() {
+    for (auto it = running_.begin(); it != running_.end();) {
+      ChildProcess& child = *it->child;
+      if (child.elapsed() > killAfter(it->task.time_limit_s)) child.kill();
+      if (!child.pump()) {
+        ++it;
+        continue;
+      }
+      record(*it);
+      it = running_.erase(it);
+    }
+  }
+
+  void record(const RunningInstance& r) {
+    const ChildExit& e = r.child->result();
+    const Series& s = *r.task.series;
+    InstanceOutcome out = childOutcome(r.task, e);
+    ResultRow& row = out.row;
+    row.git_revision = options_.provenance.git_revision;
+    row.host = options_.provenance.host;
+    row.timestamp = utcTimestamp();
+    file_->append(row);
+
+    SeriesState& st = states_[r.series];
+    st.running.erase(r.task.agents);
+    st.outcomes[r.task.agents] = row.solved();
+    ++progress_.done;
+    ++(row.solved() ? progress_.solved : progress_.failed);
+    if (!out.message.empty() && options_.on_note) {
+      options_.on_note(describe(s, r.task.agents) + ": " + row.status + ": " + out.message);
+    }
+  }
+
+  /// Kills every child; their instances stay unrecorded.
+  void stopAll() {
+    interrupted_ = true;
+    for (RunningInstance& r : running_) r.child->kill();
+    for (RunningInstance& r : running_) {
+      while (!r.child->pump()) {
+      }
+      states_[r.series].running.erase(r.task.agents);
+    }
+    running_.clear();
+  }
+
+  void report() {
+    progress_.running = running_.size();
+    progress_.elapsed_s = std::chrono::duration<double>(Clock::now() - start_).count();
+    std::size_t pending = 0;
+    for (std::size_t i = first_open_; i < states_.size(); ++i) {
+      const SeriesState& st = states_[i];
+      if (st.finished) continue;
+      pending += runnableCounts(config_.agents, st.outcomes, st.running, st.available).size();
+    }
+    progress_.planned = progress_.done + progress_.running + pending;
+    if (options_.on_progress) options_.on_progress(progress_);
+  }
+
+  const SweepConfig& config_;
+  const SweepOptions& options_;
+  Clock::time_point start_;
+  ResultsFile* file_ = nullptr;
+  std::vector<Series> series_;
+  std::vector<SeriesState> states_;
+  std::size_t first_open_ = 0;
+  std::vector<RunningInstance> running_;
+  std::map<std::string, int> users_;
+  std::map<std::string, std::shared_ptr<const GridSetting>> settings_;
+  std::map<std::string, std::shared_ptr<const Scenario>> scenarios_;
+  std::map<std::string, std::unique_ptr<CacheEntry>> caches_;
+  std::size_t cache_bytes_ = 0;
+  SweepProgress progress_;
+  bool interrupted_ = false;
+};
+
+}  // namespace
+
+double SweepProgress::etaSeconds() const {
+  if (done == 0) return -1.0;
+  return elapsed_s / double(done) * double(planned - done);
+}
+
+SweepOutcome runSweep(const SweepConfig& config, const SweepOptions& options) {
+  return SweepRun(config, options).run();
+}
+
+}  // namespace mrmp

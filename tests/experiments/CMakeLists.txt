@@ -1,0 +1,11 @@
+mrmp_add_test(experiments_sweep_config_test SOURCES sweep_config_test.cpp
+              LIBS mrmp::experiments mrmp::envs)
+mrmp_add_test(experiments_series_schedule_test SOURCES series_schedule_test.cpp
+              LIBS mrmp::experiments)
+mrmp_add_test(experiments_results_file_test SOURCES results_file_test.cpp
+              LIBS mrmp::experiments mrmp::envs)
+mrmp_add_test(experiments_sweep_runner_test SOURCES sweep_runner_test.cpp
+              LIBS mrmp::experiments mrmp::envs)
+add_dependencies(experiments_sweep_runner_test mrmp_cli)
+mrmp_add_test(experiments_report_test SOURCES report_test.cpp LIBS mrmp::experiments mrmp::envs)
+add_dependencies(experiments_report_test mrmp_cli)

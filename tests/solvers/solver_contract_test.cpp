@@ -1,0 +1,207 @@
+// Every registered solver on the same instances: every returned solution is validated
+// independently; optimal solvers match an independent brute-force optimum; the others never beat
+// it.
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "brute_force.hpp"
+#include "envs/grid_problem.hpp"
+#include "mrmp/error.hpp"
+#include "mrmp/validate.hpp"
+#include "solvers/solver_registry.hpp"
+
+namespace mrmp {
+namespace {
+
+struct Cells {
+  int sx, sy, gx, gy;
+};
+
+GridMap parseRows(const std::vector<std::string>& rows) {
+  GridMap m(int(rows[0].size()), int(rows.size()));
+  for (int y = 0; y < m.height(); ++y) {
+    for (int x = 0; x < m.width(); ++x) m.setBlocked(x, y, rows[y][x] == '@');
+  }
+  return m;
+}
+
+GridProblem makeProblem(const GridMap& map, int r, const std::vector<Cells>& agents) {
+  GridSettings settings;
+  settings.resolution = r;
+  auto setting = std::make_shared<const GridSetting>(map, settings);
+  Scenario scen;
+  scen.file = "test.scen";
+  for (const Cells& c : agents) {
+    ScenarioEntry e;
+    e.map_width = map.width();
+    e.map_height = map.height();
+    e.start_x = c.sx;
+    e.start_y = c.sy;
+    e.goal_x = c.gx;
+    e.goal_y = c.gy;
+    e.line = int(scen.entries.size()) + 2;
+    scen.entries.push_back(e);
+  }
+  return makeGridProblem(setting, scen, int(agents.size()));
+}
+
+SolveResult solveWith(const std::string& solver, const GridProblem& p, double seconds) {
+  auto s = makeSolver(solver);
+  Termination term = Termination::after(seconds);
+  return s->solve(SolveInput{p.instance, *p.conflicts, term, nullptr});
+}
+
+void expectValid(const GridProblem& p, const SolveResult& r) {
+  const ValidationResult v = validateSolution(p.instance, r.solution, *p.geometry);
+  EXPECT_TRUE(v.valid) << v.violation;
+}
+
+TEST(SolverContract, PassingBayHasKnownOptimum) {
+  // A corridor with one side pocket: one agent must step aside, two extra moves.
+  const GridMap map = parseRows({"......", "@@.@@@"});
+  const GridProblem p = makeProblem(map, 1, {{0, 0, 5, 0}, {5, 0, 0, 0}});
+  for (const auto& name : solverNames()) {
+    SCOPED_TRACE(name);
+    const SolveResult r = solveWith(name, p, 10);
+    if (name == "cbs" || name == "cbswp" || name == "pbs") {
+      ASSERT_TRUE(r.solved()) << toString(r.status);
+    }
+    if (!r.solved()) continue;
+    expectValid(p, r);
+    if (name == "cbs") {
+      EXPECT_EQ(sumOfCosts(r.solution), 12);
+    } else {
+      EXPECT_GE(sumOfCosts(r.solution), 12);
+    }
+  }
+}
+
+TEST(SolverContract, AgreesWithBruteForceOnRandomTinyInstances) {
+  std::mt19937_64 rng(2024);
+  int compared = 0;
+  for (int trial = 0; trial < 36; ++trial) {
+    const int r = trial % 3 == 0 ? 2 : 1;
+    const int w = r == 1 ? 5 : 3, h = r == 1 ? 4 : 3;
+    const int agents = r == 1 ? 3 : 2;
+    GridMap map(w, h);
+    for (int k = 0; k < (r == 1 ? 4 : 1); ++k) map.setBlocked(int(rng() % w), int(rng() % h));
+    // Distinct free start and goal cells.
+    std::vector<std::pair<int, int>> free_cells;
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) {
+        if (map.passable(x, y)) free_cells.emplace_back(x, y);
+      }
+    }
+    if (int(free_cells.size()) < agents + 1) continue;
+    std::shuffle(free_cells.begin(), free_cells.end(), rng);
+    std::vector<Cells> cells;
+    for (int a = 0; a < agents; ++a) {
+      const auto s = free_cells[a];
+      const auto g = free_cells[(a + 1 + trial % 2) % free_cells.size()];
+      cells.push_back({s.first, s.second, g.first, g.second});
+    }
+    GridProblem p;
+    try {
+      p = makeProblem(map, r, cells);
+    } catch (const InputError&) {
+      continue;  // duplicate goals, unreachable goal, isolated cell: not a test instance
+    }
+    const auto optimum = testing::bruteForceOptimum(p.instance, *p.geometry);
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    for (const auto& name : solverNames()) {
+      SCOPED_TRACE(name);
+      const SolveResult res = solveWith(name, p, optimum ? 20 : 1);
+      if (!optimum) {
+        EXPECT_FALSE(res.solved());
+        continue;
+      }
+      if (name == "cbs") {
+        ASSERT_TRUE(res.solved()) << toString(res.status);
+        EXPECT_EQ(sumOfCosts(res.solution), *optimum);
+      }
+      if (res.solved()) {
+        expectValid(p, res);
+        EXPECT_GE(sumOfCosts(res.solution), *optimum);
+      }
+    }
+    ++compared;
+  }
+  EXPECT_GE(compared, 20);
+}
+
+TEST(SolverContract, ResolutionFourNeighboursMustKeepApart) {
+  // At r = 4 agents a quarter cell apart conflict: a 3x1 corridor with agents at both ends that
+  // want to swap has no solution at all (they cannot pass within one cell's width).
+  const GridMap map(3, 1);
+  const GridProblem p = makeProblem(map, 4, {{0, 0, 2, 0}, {2, 0, 0, 0}});
+  EXPECT_FALSE(testing::bruteForceOptimum(p.instance, *p.geometry));
+  EXPECT_EQ(solveWith("pp", p, 5).status, SolveStatus::Infeasible);
+  const SolveResult cbs = solveWith("cbs", p, 0.5);
+  EXPECT_EQ(cbs.status, SolveStatus::Timeout);
+  // Moving in the same direction, one cell apart, is fine.
+  const GridProblem q = makeProblem(GridMap(4, 1), 4, {{1, 0, 3, 0}, {0, 0, 2, 0}});
+  const auto opt = testing::bruteForceOptimum(q.instance, *q.geometry);
+  ASSERT_TRUE(opt);
+  EXPECT_EQ(*opt, 16);  // 2 cells each, 4 timesteps per cell
+  for (const auto& name : solverNames()) {
+    const SolveResult r = solveWith(name, q, 5);
+    ASSERT_TRUE(r.solved()) << name;
+    expectValid(q, r);
+    EXPECT_EQ(sumOfCosts(r.solution), 16) << name;
+  }
+}
+
+TEST(SolverContract, UnreachableGoalIsInfeasibleBeforeSearch) {
+  // Built by hand: the grid problem loader rejects such instances itself.
+  HybridGridParams params;
+  auto grid = buildHybridGridRoadmap(parseRows({"..@.."}), params);
+  Instance inst;
+  inst.agents = {Agent{grid.roadmap, grid.cellVertex(0, 0), grid.cellVertex(4, 0), ""}};
+  const auto body = std::make_shared<const RobotBody>(RobotBody::square());
+  LatticeConflictChecker checker(inst, {body});
+  for (const auto& name : solverNames()) {
+    auto s = makeSolver(name);
+    Termination term = Termination::after(5);
+    const SolveResult r = s->solve(SolveInput{inst, checker, term, nullptr});
+    EXPECT_EQ(r.status, SolveStatus::Infeasible) << name;
+    EXPECT_LT(r.stats.runtime_s, 1.0) << name;
+  }
+}
+
+TEST(SolverContract, NodeLimitAndStopFlagEndTheSearch) {
+  const GridMap map(3, 1);
+  const GridProblem p = makeProblem(map, 1, {{0, 0, 2, 0}, {2, 0, 0, 0}});  // no solution
+  for (const auto& name : {"cbs", "cbswp", "pbs"}) {
+    auto s = makeSolver(name);
+    Termination limit;
+    limit.setNodeLimit(50);
+    const SolveResult r = s->solve(SolveInput{p.instance, *p.conflicts, limit, nullptr});
+    EXPECT_TRUE(r.status == SolveStatus::NodeLimit || r.status == SolveStatus::Infeasible) << name;
+    EXPECT_LE(r.stats.hl_expanded, 50u) << name;
+    std::atomic<bool> stop{true};
+    Termination stopped;
+    stopped.setStopFlag(&stop);
+    EXPECT_EQ(s->solve(SolveInput{p.instance, *p.conflicts, stopped, nullptr}).status,
+              SolveStatus::Interrupted)
+        << name;
+  }
+}
+
+TEST(SolverContract, ParametersAreCheckedAndRecorded) {
+  EXPECT_THROW(makeSolver("nope"), InputError);
+  EXPECT_THROW(makeSolver("cbs", {{"bogus", "1"}}), InputError);
+  EXPECT_THROW(makeSolver("pp", {{"restarts", "-3"}}), InputError);
+  auto pp = makeSolver("pp", {{"restarts", "4"}, {"seed", "9"}});
+  const ParamList params = pp->params();
+  EXPECT_NE(std::find(params.begin(), params.end(), std::make_pair(std::string("restarts"),
+                                                                   std::string("4"))),
+            params.end());
+  EXPECT_NE(std::find(params.begin(), params.end(),
+                      std::make_pair(std::string("seed"), std::string("9"))),
+            params.end());
+}
+
+}  // namespace
+}  // namespace mrmp
