@@ -1,1 +1,12 @@
-# benchmarks
+# Benchmarks: not part of the test suite. Run them from the build folder:
+#   build/benchmarks/study_sample            (the study's sample; needs ../shared)
+#   build/benchmarks/micro_benchmarks        (Google Benchmark)
+find_package(benchmark REQUIRED)
+
+add_executable(study_sample study_sample.cpp)
+target_link_libraries(study_sample PRIVATE mrmp::envs mrmp::solvers mrmp::warnings)
+target_compile_definitions(study_sample PRIVATE MRMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(micro_benchmarks micro.cpp)
+target_link_libraries(micro_benchmarks PRIVATE mrmp::envs mrmp::solvers benchmark::benchmark
+                                               mrmp::warnings)

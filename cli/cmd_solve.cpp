@@ -109,8 +109,8 @@ int run(const SolveOptions& o) {
   } else {
     std::cout << "status       " << toString(result.status) << "\n";
     if (result.solved()) {
-      std::cout << "soc          " << double(soc_steps) / r
-                << (problem.grid ? " cells (" : " (") << soc_steps << " timesteps)\n"
+      std::cout << "soc          " << double(soc_steps) / r << (problem.grid ? " cells (" : " (")
+                << soc_steps << " timesteps)\n"
                 << "makespan     " << span << " timesteps\n";
       if (o.validate) {
         std::cout << "valid        " << (validation.valid ? "yes" : "NO: " + validation.violation)

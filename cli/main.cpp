@@ -16,12 +16,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "mrmp 0.1.0");
   std::vector<Command> commands = {
-      addRoadmapCommand(app),
-      addGenerateCommand(app),
-      addSolveCommand(app),
-      addValidateCommand(app),
-      addExperimentCommand(app),
-      addMergeCommand(app),
+      addRoadmapCommand(app),  addGenerateCommand(app),   addSolveCommand(app),
+      addValidateCommand(app), addExperimentCommand(app), addMergeCommand(app),
       addReportCommand(app),
   };
   try {

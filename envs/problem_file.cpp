@@ -31,7 +31,8 @@ class Reader {
   [[noreturn]] void fail(const YAML::Node& at, const std::string& what) const {
     throw ParseError(file_, at.Mark().line >= 0 ? at.Mark().line + 1 : 0, what);
   }
-  void keys(const YAML::Node& map, const std::string& where, const std::set<std::string>& known) const {
+  void keys(const YAML::Node& map, const std::string& where,
+            const std::set<std::string>& known) const {
     if (!map.IsMap()) fail(map, where + " must be a mapping");
     for (const auto& kv : map) {
       const std::string k = kv.first.as<std::string>();
@@ -189,8 +190,8 @@ RobotProblem loadProblemFile(const std::string& path, std::optional<EdgeCheck> e
     throw ParseError(path, 0, e.what());
   }
   if (!doc || doc.IsNull()) throw ParseError(path, 0, "empty file");
-  rd.keys(doc, "the problem", {"name", "workspace", "robots", "rotation", "roadmap", "edge_check",
-                               "tolerances"});
+  rd.keys(doc, "the problem",
+          {"name", "workspace", "robots", "rotation", "roadmap", "edge_check", "tolerances"});
   const auto t0 = std::chrono::steady_clock::now();
   RobotProblem p;
   p.name = doc["name"] ? rd.text(doc["name"], "name") : fs::path(path).stem().string();
@@ -204,8 +205,10 @@ RobotProblem loadProblemFile(const std::string& path, std::optional<EdgeCheck> e
   CollisionTolerances tol;
   if (doc["tolerances"]) {
     rd.keys(doc["tolerances"], "tolerances", {"obstacle", "robot"});
-    if (doc["tolerances"]["obstacle"]) tol.obstacle = rd.positive(doc["tolerances"]["obstacle"], "tolerances.obstacle");
-    if (doc["tolerances"]["robot"]) tol.robot = rd.positive(doc["tolerances"]["robot"], "tolerances.robot");
+    if (doc["tolerances"]["obstacle"])
+      tol.obstacle = rd.positive(doc["tolerances"]["obstacle"], "tolerances.obstacle");
+    if (doc["tolerances"]["robot"])
+      tol.robot = rd.positive(doc["tolerances"]["robot"], "tolerances.robot");
   }
 
   // Robots.
@@ -218,7 +221,8 @@ RobotProblem loadProblemFile(const std::string& path, std::optional<EdgeCheck> e
     RobotEntry e;
     e.line = r.Mark().line + 1;
     e.name = r["name"] ? rd.text(r["name"], "robot name") : "robot" + std::to_string(robots.size());
-    if (!r["urdf"] || !r["start"] || !r["goal"]) rd.fail(r, "robot " + e.name + " needs urdf, start and goal");
+    if (!r["urdf"] || !r["start"] || !r["goal"])
+      rd.fail(r, "robot " + e.name + " needs urdf, start and goal");
     e.urdf = fs::weakly_canonical(rd.file(r["urdf"], "urdf")).string();
     e.start = rd.numbers(r["start"], "start of " + e.name, 2, dim);
     e.goal = rd.numbers(r["goal"], "goal of " + e.name, 2, dim);
@@ -230,8 +234,9 @@ RobotProblem loadProblemFile(const std::string& path, std::optional<EdgeCheck> e
   // Roadmap parameters.
   const YAML::Node rm = doc["roadmap"];
   if (!rm) rd.fail(doc, "missing key 'roadmap'");
-  rd.keys(rm, "roadmap", {"kind", "vertices", "k", "max_edge_length", "seed", "spacing", "origin",
-                          "speed", "angular_speed"});
+  rd.keys(rm, "roadmap",
+          {"kind", "vertices", "k", "max_edge_length", "seed", "spacing", "origin", "speed",
+           "angular_speed"});
   p.roadmap_kind = rm["kind"] ? rd.text(rm["kind"], "roadmap.kind") : "prm";
   if (p.roadmap_kind != "prm" && p.roadmap_kind != "prmstar" && p.roadmap_kind != "lattice") {
     rd.fail(rm["kind"], "roadmap.kind must be prm, prmstar or lattice");
@@ -241,11 +246,13 @@ RobotProblem loadProblemFile(const std::string& path, std::optional<EdgeCheck> e
   prm.star = p.roadmap_kind == "prmstar";
   if (rm["vertices"]) prm.vertices = rd.count(rm["vertices"], "roadmap.vertices");
   if (rm["k"]) prm.k = unsigned(rd.count(rm["k"], "roadmap.k"));
-  if (rm["max_edge_length"]) prm.max_edge_length = rd.number(rm["max_edge_length"], "roadmap.max_edge_length");
+  if (rm["max_edge_length"])
+    prm.max_edge_length = rd.number(rm["max_edge_length"], "roadmap.max_edge_length");
   if (rm["seed"]) prm.seed = rd.count(rm["seed"], "roadmap.seed");
   EdgeTiming timing;
   if (rm["speed"]) timing.speed = rd.positive(rm["speed"], "roadmap.speed");
-  if (rm["angular_speed"]) timing.angular_speed = rd.positive(rm["angular_speed"], "roadmap.angular_speed");
+  if (rm["angular_speed"])
+    timing.angular_speed = rd.positive(rm["angular_speed"], "roadmap.angular_speed");
   for (const char* k : {"spacing", "origin"}) {
     if (rm[k] && !lattice) rd.fail(rm[k], std::string("roadmap.") + k + " is for lattice roadmaps");
   }
@@ -272,7 +279,8 @@ RobotProblem loadProblemFile(const std::string& path, std::optional<EdgeCheck> e
     const RobotEntry& e = robots[i];
     if (!bodies.count(e.urdf)) {
       RobotModel model = loadUrdf(e.urdf);
-      bodies[e.urdf] = std::make_shared<const RobotBody>(model.name, std::move(model.shapes), space, tol);
+      bodies[e.urdf] =
+          std::make_shared<const RobotBody>(model.name, std::move(model.shapes), space, tol);
     }
     members[e.urdf].push_back(i);
   }
@@ -304,13 +312,15 @@ RobotProblem loadProblemFile(const std::string& path, std::optional<EdgeCheck> e
     std::vector<VertexId> ids;
     std::shared_ptr<const Roadmap> roadmap;
     if (lattice) {
-      roadmap = std::make_shared<const Roadmap>(buildOmplLatticeRoadmap(lp, state_valid, &motion_valid));
+      roadmap =
+          std::make_shared<const Roadmap>(buildOmplLatticeRoadmap(lp, state_valid, &motion_valid));
       for (std::size_t j = 0; j < required.size(); ++j) {
         const double fx = (required[j][0] - lp.origin_x) / lp.spacing;
         const double fy = (required[j][1] - lp.origin_y) / lp.spacing;
-        const VertexId v = std::abs(fx - std::round(fx)) < 1e-6 && std::abs(fy - std::round(fy)) < 1e-6
-                               ? roadmap->latticeVertex(int(std::lround(fx)), int(std::lround(fy)))
-                               : kNoVertex;
+        const VertexId v =
+            std::abs(fx - std::round(fx)) < 1e-6 && std::abs(fy - std::round(fy)) < 1e-6
+                ? roadmap->latticeVertex(int(std::lround(fx)), int(std::lround(fy)))
+                : kNoVertex;
         const RobotEntry& e = robots[idx[j / 2]];
         if (v == kNoVertex) {
           throw InputError(rd.name() + ":" + std::to_string(e.line) + ": robot " + e.name + ": " +

@@ -18,16 +18,16 @@ namespace mrmp {
 
 /// A loaded problem: the instance with its conflict model and geometry.
 struct RobotProblem {
-  std::string name;                                    ///< from the file (or its stem)
-  Instance instance;                                   ///< one agent per robot
+  std::string name;                                      ///< from the file (or its stem)
+  Instance instance;                                     ///< one agent per robot
   std::vector<std::shared_ptr<const RobotBody>> bodies;  ///< per agent
   Workspace workspace;
   EdgeCheck edge_check = EdgeCheck::Midpoint;
   std::unique_ptr<ConflictChecker> conflicts;
   std::unique_ptr<GeometricModel> geometry;
-  std::string roadmap_kind;   ///< prm, prmstar or lattice
-  double build_seconds = 0;   ///< time spent building roadmaps and conflict tables
-  int num_types = 0;          ///< robot types (each with its own roadmap)
+  std::string roadmap_kind;  ///< prm, prmstar or lattice
+  double build_seconds = 0;  ///< time spent building roadmaps and conflict tables
+  int num_types = 0;         ///< robot types (each with its own roadmap)
 };
 
 /// Reads a problem file. Format (relative paths are relative to the file's folder):

@@ -244,8 +244,7 @@ const RoadmapConflictChecker::Table& RoadmapConflictChecker::table(AgentId a, Ag
   return *tables_[std::size_t(type_of_[a]) * types_.size() + type_of_[b]];
 }
 
-bool RoadmapConflictChecker::statesHit(AgentId a, const Place& x, AgentId b,
-                                       const Place& y) const {
+bool RoadmapConflictChecker::statesHit(AgentId a, const Place& x, AgentId b, const Place& y) const {
   const Table& t = table(a, b);
   return Table::contains(t.state_offsets, t.state_hits, types_[type_of_[a]]->stateIndex(x),
                          types_[type_of_[b]]->stateIndex(y));
@@ -288,8 +287,8 @@ std::optional<Conflict> RoadmapConflictChecker::firstConflict(const Solution& so
   return std::nullopt;
 }
 
-void RoadmapConflictChecker::conflictsWith(const Solution& solution, AgentId a,
-                                           const Path& path_a, std::vector<Conflict>& out) const {
+void RoadmapConflictChecker::conflictsWith(const Solution& solution, AgentId a, const Path& path_a,
+                                           std::vector<Conflict>& out) const {
   for (AgentId b = 0; b < solution.size(); ++b) {
     if (b == a) continue;
     const AgentId lo = std::min(a, b), hi = std::max(a, b);

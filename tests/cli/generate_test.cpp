@@ -11,47 +11,15 @@
 #include <iterator>
 #include <string>
 
+#include "cli_fixture.hpp"
 #include "envs/movingai.hpp"
-#include "test_support.hpp"
 
 namespace mrmp {
 namespace {
 
 namespace fs = std::filesystem;
 
-class GenerateCli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("mrmp_generate_test_" + std::to_string(::getpid()) + "_" + info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  /// Runs `mrmp <args>` with stdout and stderr captured; returns the exit code.
-  int run(const std::string& args) {
-    const std::string command = "'" + testing::cliPath().string() + "' " + args + " >'" +
-                                (dir_ / "stdout").string() + "' 2>'" + (dir_ / "stderr").string() +
-                                "'";
-    const int status = std::system(command.c_str());
-    if (status == -1 || !WIFEXITED(status)) return -1;
-    return WEXITSTATUS(status);
-  }
-
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-
-  static std::string slurp(const std::string& file) {
-    std::ifstream in(file, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  }
-
-  std::string out() const { return slurp(path("stdout")); }
-  std::string err() const { return slurp(path("stderr")); }
-
-  fs::path dir_;
-};
+using GenerateCli = testing::CliTest;
 
 TEST_F(GenerateCli, EveryMapKind) {
   const char* kinds[] = {"empty", "random", "room", "maze"};

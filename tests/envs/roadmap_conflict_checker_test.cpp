@@ -43,7 +43,8 @@ TEST(RoadmapConflictChecker, EqualsTheStencilsOnTheHybridGrid) {
       const auto grid = buildHybridGridRoadmap(map, p);
       const auto body = std::make_shared<const RobotBody>(RobotBody::square());
       Instance inst;
-      for (int a = 0; a < 3; ++a) inst.agents.push_back({grid.roadmap, VertexId(a), VertexId(a), ""});
+      for (int a = 0; a < 3; ++a)
+        inst.agents.push_back({grid.roadmap, VertexId(a), VertexId(a), ""});
       const RoadmapConflictChecker table(inst, {body, body, body}, check);
       const LatticeConflictChecker stencil(inst, {body, body, body}, check);
       EXPECT_EQ(table.numTypes(), 1);
@@ -52,7 +53,8 @@ TEST(RoadmapConflictChecker, EqualsTheStencilsOnTheHybridGrid) {
       for (int trial = 0; trial < 200; ++trial) {
         const auto nv = grid.roadmap->numVertices();
         Solution sol;
-        for (int a = 0; a < 3; ++a) sol.push_back(randomWalk(*grid.roadmap, VertexId(rng() % nv), 6, rng));
+        for (int a = 0; a < 3; ++a)
+          sol.push_back(randomWalk(*grid.roadmap, VertexId(rng() % nv), 6, rng));
         const auto c1 = table.firstConflict(sol);
         const auto c2 = stencil.firstConflict(sol);
         ASSERT_EQ(c1.has_value(), c2.has_value());
@@ -64,7 +66,8 @@ TEST(RoadmapConflictChecker, EqualsTheStencilsOnTheHybridGrid) {
           EXPECT_EQ(c1->place_a, c2->place_a);
           EXPECT_EQ(c1->place_b, c2->place_b);
         }
-        EXPECT_EQ(table.pathsConflict(0, sol[0], 1, sol[1]), stencil.pathsConflict(0, sol[0], 1, sol[1]));
+        EXPECT_EQ(table.pathsConflict(0, sol[0], 1, sol[1]),
+                  stencil.pathsConflict(0, sol[0], 1, sol[1]));
         const Place s = vertexPlace(sol[0].back().vertex);
         x.clear();
         y.clear();

@@ -32,15 +32,19 @@ inline std::optional<long long> bruteForceOptimum(const Instance& instance,
   // Pairwise collision of states and of motions, from the geometry (agents 0 and 1 share a body).
   std::vector<char> state_hit(nv * nv);
   for (VertexId u = 0; u < nv; ++u) {
-    for (VertexId v = 0; v < nv; ++v) state_hit[u * nv + v] = geometry.overlap(0, r.config(u), 1, r.config(v));
+    for (VertexId v = 0; v < nv; ++v)
+      state_hit[u * nv + v] = geometry.overlap(0, r.config(u), 1, r.config(v));
   }
-  std::map<std::pair<std::pair<VertexId, VertexId>, std::pair<VertexId, VertexId>>, bool> motion_hit;
+  std::map<std::pair<std::pair<VertexId, VertexId>, std::pair<VertexId, VertexId>>, bool>
+      motion_hit;
   auto motions_collide = [&](VertexId a0, VertexId a1, VertexId b0, VertexId b1) {
     const auto key = std::make_pair(std::make_pair(a0, a1), std::make_pair(b0, b1));
     auto it = motion_hit.find(key);
     if (it != motion_hit.end()) return it->second;
-    const double ma[2] = {(r.config(a0)[0] + r.config(a1)[0]) / 2, (r.config(a0)[1] + r.config(a1)[1]) / 2};
-    const double mb[2] = {(r.config(b0)[0] + r.config(b1)[0]) / 2, (r.config(b0)[1] + r.config(b1)[1]) / 2};
+    const double ma[2] = {(r.config(a0)[0] + r.config(a1)[0]) / 2,
+                          (r.config(a0)[1] + r.config(a1)[1]) / 2};
+    const double mb[2] = {(r.config(b0)[0] + r.config(b1)[0]) / 2,
+                          (r.config(b0)[1] + r.config(b1)[1]) / 2};
     const bool hit = geometry.overlap(0, ma, 1, mb);
     motion_hit.emplace(key, hit);
     return hit;

@@ -195,8 +195,8 @@ TEST(SolverContract, ParametersAreCheckedAndRecorded) {
   EXPECT_THROW(makeSolver("pp", {{"restarts", "-3"}}), InputError);
   auto pp = makeSolver("pp", {{"restarts", "4"}, {"seed", "9"}});
   const ParamList params = pp->params();
-  EXPECT_NE(std::find(params.begin(), params.end(), std::make_pair(std::string("restarts"),
-                                                                   std::string("4"))),
+  EXPECT_NE(std::find(params.begin(), params.end(),
+                      std::make_pair(std::string("restarts"), std::string("4"))),
             params.end());
   EXPECT_NE(std::find(params.begin(), params.end(),
                       std::make_pair(std::string("seed"), std::string("9"))),

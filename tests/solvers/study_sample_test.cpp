@@ -74,9 +74,8 @@ TEST(StudySample, CbsCostsEqualTheStudysAndCbswpNeverBeatsThem) {
     auto solver = makeSolver(row.algorithm == "CBS" ? "cbs" : "cbswp");
     Termination term = Termination::after(30);
     const SolveResult res = solver->solve(SolveInput{p.instance, *p.conflicts, term, nullptr});
-    SCOPED_TRACE(row.map + " r=" + std::to_string(row.r) + " scen " +
-                 std::to_string(row.scenario) + " k=" + std::to_string(row.agents) + " " +
-                 row.algorithm);
+    SCOPED_TRACE(row.map + " r=" + std::to_string(row.r) + " scen " + std::to_string(row.scenario) +
+                 " k=" + std::to_string(row.agents) + " " + row.algorithm);
     ASSERT_TRUE(res.solved()) << toString(res.status);
     const ValidationResult v = validateSolution(p.instance, res.solution, *p.geometry);
     EXPECT_TRUE(v.valid) << v.violation;

@@ -1,0 +1,179 @@
+// Speed against the founding study: every instance of the study's published results sample
+// (paper-results-sample.csv), solved single-threaded by our CBS and CBSw/P, compared with the
+// study's reported time and cost.
+//
+// Usage: study_sample [--reference DIR] [--movingai DIR] [--time-limit S] [--filter TEXT]
+//                     [--csv OUT.csv]
+// Defaults: ../shared/reference and ../shared/benchmarks/movingai next to the repository,
+// 60 s. `--filter` keeps rows whose "map,resolution,algorithm" contains TEXT (e.g.
+// "room-32-32-4,2,"). Prints the median time ratio (study / ours) per algorithm and overall, the
+// worst instance, instances not solved within the limit, any cost mismatch (CBS must equal the
+// study's optimum; CBSw/P must not be below it), and the peak memory of the process.
+
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include "envs/grid_problem.hpp"
+#include "mrmp/error.hpp"
+#include "mrmp/validate.hpp"
+#include "solvers/solver_registry.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Row {
+  std::string map, algorithm;
+  int r = 0, scenario = 0, agents = 0;
+  double time = 0, cost = 0;
+};
+
+std::vector<Row> readRows(const fs::path& file) {
+  std::ifstream in(file);
+  if (!in) throw mrmp::InputError(file.string() + ": cannot open");
+  std::string line;
+  std::getline(in, line);
+  std::vector<Row> rows;
+  while (std::getline(in, line)) {
+    std::stringstream ss(line);
+    std::vector<std::string> f;
+    std::string x;
+    while (std::getline(ss, x, ',')) f.push_back(x);
+    if (f.size() < 7) continue;
+    rows.push_back({f[0], f[3], std::stoi(f[1]), std::stoi(f[2]), std::stoi(f[4]), std::stod(f[5]),
+                    std::stod(f[6])});
+  }
+  return rows;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const fs::path repo = fs::path(MRMP_SOURCE_DIR);
+  fs::path reference = repo.parent_path() / "shared" / "reference";
+  fs::path movingai = repo.parent_path() / "shared" / "benchmarks" / "movingai";
+  double limit = 60;
+  std::string filter, csv;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string k = argv[i], v = argv[i + 1];
+    if (k == "--reference")
+      reference = v;
+    else if (k == "--movingai")
+      movingai = v;
+    else if (k == "--time-limit")
+      limit = std::stod(v);
+    else if (k == "--filter")
+      filter = v;
+    else if (k == "--csv")
+      csv = v;
+    else {
+      std::cerr << "study_sample: unknown option " << k << "\n";
+      return 2;
+    }
+  }
+  try {
+    const auto rows = readRows(reference / "paper-results-sample.csv");
+    std::map<std::tuple<std::string, int, int, int>, double> optimum;
+    for (const Row& r : rows) {
+      if (r.algorithm == "CBS") optimum[{r.map, r.r, r.scenario, r.agents}] = r.cost;
+    }
+    std::ofstream out;
+    if (!csv.empty()) {
+      out.open(csv);
+      out << "map_name,resolution,scenario,algorithm,agents,study_time,study_cost,status,time,"
+             "cost,ratio,hl_expanded\n";
+    }
+    std::map<std::pair<std::string, int>, std::shared_ptr<const mrmp::GridSetting>> settings;
+    std::map<std::string, std::vector<double>> ratios;
+    std::vector<double> all;
+    std::vector<std::string> unsolved, mismatched;
+    double worst_time = 0;
+    std::string worst;
+    int runs = 0;
+    for (const Row& row : rows) {
+      const std::string key = row.map + "," + std::to_string(row.r) + "," + row.algorithm;
+      if (!filter.empty() && key.find(filter) == std::string::npos) continue;
+      auto& setting = settings[{row.map, row.r}];
+      if (!setting) {
+        mrmp::GridSettings s;
+        s.resolution = row.r;
+        setting = std::make_shared<const mrmp::GridSetting>(
+            mrmp::loadMovingAiMap((movingai / "maps" / (row.map + ".map")).string()), s);
+      }
+      const auto scen = mrmp::loadMovingAiScenario(
+          (movingai / "scen-random" /
+           (row.map + "-random-" + std::to_string(row.scenario) + ".scen"))
+              .string());
+      const mrmp::GridProblem p = mrmp::makeGridProblem(setting, scen, row.agents);
+      auto solver = mrmp::makeSolver(row.algorithm == "CBS" ? "cbs" : "cbswp");
+      const mrmp::Termination term = mrmp::Termination::after(limit);
+      const mrmp::SolveResult res = solver->solve({p.instance, *p.conflicts, term, nullptr});
+      ++runs;
+      const std::string name = key + ", scenario " + std::to_string(row.scenario) + ", " +
+                               std::to_string(row.agents) + " agents (study " +
+                               std::to_string(row.time) + " s)";
+      double cost = 0, ratio = 0;
+      if (!res.solved()) {
+        unsolved.push_back(name + ": " + mrmp::toString(res.status));
+      } else {
+        const auto v = mrmp::validateSolution(p.instance, res.solution, *p.geometry);
+        if (!v.valid) mismatched.push_back(name + ": INVALID " + v.violation);
+        cost = double(mrmp::sumOfCosts(res.solution)) / row.r;
+        const auto opt = optimum.find({row.map, row.r, row.scenario, row.agents});
+        if (row.algorithm == "CBS" && cost != row.cost) {
+          mismatched.push_back(name + ": cost " + std::to_string(cost) + " vs " +
+                               std::to_string(row.cost));
+        }
+        if (opt != optimum.end() && cost < opt->second) {
+          mismatched.push_back(name + ": cost below the optimum");
+        }
+        ratio = row.time / std::max(res.stats.runtime_s, 1e-6);
+        ratios[row.algorithm == "CBS" ? "cbs" : "cbswp"].push_back(ratio);
+        all.push_back(ratio);
+      }
+      if (res.stats.runtime_s > worst_time) {
+        worst_time = res.stats.runtime_s;
+        worst = name;
+      }
+      if (out) {
+        out << row.map << "," << row.r << "," << row.scenario << "," << row.algorithm << ","
+            << row.agents << "," << row.time << "," << row.cost << "," << mrmp::toString(res.status)
+            << "," << res.stats.runtime_s << "," << cost << "," << ratio << ","
+            << res.stats.hl_expanded << "\n";
+      }
+    }
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    std::cout << std::fixed << std::setprecision(1) << runs << " instances, time limit " << limit
+              << " s\n";
+    for (const auto& [alg, v] : ratios) {
+      std::cout << "  " << alg << ": " << v.size() << " solved, median speed-up over the study "
+                << median(v) << "x\n";
+    }
+    std::cout << "  all: median speed-up " << median(all) << "x\n"
+              << "  slowest instance: " << std::setprecision(3) << worst_time << " s, " << worst
+              << "\n"
+              << "  not solved within the limit: " << unsolved.size() << "\n";
+    for (const auto& u : unsolved) std::cout << "    " << u << "\n";
+    std::cout << "  cost mismatches or invalid plans: " << mismatched.size() << "\n";
+    for (const auto& m : mismatched) std::cout << "    " << m << "\n";
+    std::cout << "  peak memory: " << std::setprecision(1) << usage.ru_maxrss / 1024.0 << " MiB\n";
+    return mismatched.empty() ? 0 : 1;
+  } catch (const mrmp::InputError& e) {
+    std::cerr << "study_sample: " << e.what() << "\n";
+    return 2;
+  }
+}

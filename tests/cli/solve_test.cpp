@@ -1,0 +1,137 @@
+// Runs the built `mrmp solve`, `validate` and `roadmap` on the bundled data: exit codes, JSON
+// keys, plan files, and one-line errors for bad input.
+
+#include <nlohmann/json.hpp>
+
+#include "cli_fixture.hpp"
+
+namespace mrmp {
+namespace {
+
+using SolveCli = testing::CliTest;
+
+std::string data(const std::string& name) {
+  return "'" + (testing::dataDir() / name).string() + "'";
+}
+
+// Exactly one line on stderr, naming `needle`.
+void expectOneLineError(const std::string& err, const std::string& needle) {
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  EXPECT_NE(err.find(needle), std::string::npos) << err;
+}
+
+TEST_F(SolveCli, SolvesWritesAPlanAndValidatesIt) {
+  for (const char* solver : {"cbs", "cbswp", "pbs", "pp"}) {
+    SCOPED_TRACE(solver);
+    ASSERT_EQ(run("solve -m " + data("open-4x4.map") + " -a " + data("open-4x4.scen") +
+                  " -k 4 -r 2 -t 10 --json -s " + solver + " -o '" + path("plan.json") + "'"),
+              0)
+        << err();
+    const auto j = nlohmann::json::parse(out());
+    for (const char* key : {"solved", "status", "soc", "soc_steps", "makespan", "runtime_s",
+                            "hl_expanded", "hl_generated", "valid"}) {
+      EXPECT_TRUE(j.contains(key)) << key;
+    }
+    EXPECT_TRUE(j["solved"].get<bool>());
+    EXPECT_EQ(j["status"], "solved");
+    EXPECT_TRUE(j["valid"].get<bool>());
+    EXPECT_DOUBLE_EQ(j["soc"].get<double>(), j["soc_steps"].get<double>() / 2);
+    const auto plan = nlohmann::json::parse(slurp(path("plan.json")));
+    ASSERT_EQ(plan["agents"].size(), 4u);
+    EXPECT_TRUE(plan["agents"][0]["steps"][0].contains("x"));
+    EXPECT_EQ(run("validate -m " + data("open-4x4.map") + " -a " + data("open-4x4.scen") +
+                  " -k 4 -r 2 --plan '" + path("plan.json") + "'"),
+              0)
+        << out() << err();
+  }
+}
+
+TEST_F(SolveCli, ValidateNamesTheFirstViolation) {
+  ASSERT_EQ(run("solve -m " + data("open-4x4.map") + " -a " + data("open-4x4.scen") +
+                " -k 4 -t 10 -o '" + path("plan.json") + "'"),
+            0)
+      << err();
+  // Make agent 1 copy agent 0's path: it no longer starts at its start.
+  auto plan = nlohmann::json::parse(slurp(path("plan.json")));
+  plan["agents"][1]["steps"] = plan["agents"][0]["steps"];
+  std::ofstream(path("bad.json")) << plan.dump();
+  EXPECT_EQ(run("validate -m " + data("open-4x4.map") + " -a " + data("open-4x4.scen") +
+                " -k 4 --plan '" + path("bad.json") + "'"),
+            1);
+  EXPECT_NE(out().find("agent 1"), std::string::npos) << out();
+  // Wrong agent count: bad input.
+  EXPECT_EQ(run("validate -m " + data("open-4x4.map") + " -a " + data("open-4x4.scen") +
+                " -k 3 --plan '" + path("plan.json") + "'"),
+            2);
+  expectOneLineError(err(), "plan.json");
+}
+
+TEST_F(SolveCli, UnsolvedWithinTheLimitsExitsOne) {
+  // Two agents swapping the ends of a corridor: no solution; CBS runs into its time limit.
+  EXPECT_EQ(run("solve -m " + data("corridor-1x6.map") + " -a " + data("swap.scen") +
+                " -k 2 -t 0.5 --json"),
+            1);
+  const auto j = nlohmann::json::parse(out());
+  EXPECT_FALSE(j["solved"].get<bool>());
+  EXPECT_EQ(j["status"], "timeout");
+  EXPECT_EQ(run("solve -m " + data("corridor-1x6.map") + " -a " + data("swap.scen") +
+                " -k 2 -s pp --json"),
+            1);
+  EXPECT_EQ(nlohmann::json::parse(out())["status"], "infeasible");
+  EXPECT_EQ(run("solve -m " + data("corridor-1x6.map") + " -a " + data("swap.scen") +
+                " -k 2 --node-limit 20 --json"),
+            1);
+  EXPECT_EQ(nlohmann::json::parse(out())["status"], "node_limit");
+}
+
+TEST_F(SolveCli, BadInputIsOneLineAndExitCodeTwo) {
+  // Missing file.
+  EXPECT_EQ(run("solve -m '" + path("nope.map") + "' -a " + data("swap.scen") + " -k 1"), 2);
+  expectOneLineError(err(), "nope.map");
+  // More agents than the scenario has.
+  EXPECT_EQ(run("solve -m " + data("corridor-1x6.map") + " -a " + data("swap.scen") + " -k 5"), 2);
+  expectOneLineError(err(), "swap.scen");
+  // A scenario for another map.
+  EXPECT_EQ(run("solve -m " + data("open-4x4.map") + " -a " + data("swap.scen") + " -k 1"), 2);
+  expectOneLineError(err(), "swap.scen");
+  // Start on an obstacle, duplicate starts, unreachable goal: named by scenario line.
+  std::ofstream(path("bad.scen")) << "version 1\n"
+                                  << "0\tblocked.map\t5\t5\t1\t0\t4\t4\t1\n";
+  EXPECT_EQ(run("solve -m " + data("blocked.map") + " -a '" + path("bad.scen") + "' -k 1"), 2);
+  expectOneLineError(err(), "bad.scen:2");
+  std::ofstream(path("dup.scen")) << "version 1\n"
+                                  << "0\tblocked.map\t5\t5\t4\t4\t2\t3\t1\n"
+                                  << "0\tblocked.map\t5\t5\t4\t4\t3\t3\t1\n";
+  EXPECT_EQ(run("solve -m " + data("blocked.map") + " -a '" + path("dup.scen") + "' -k 2"), 2);
+  expectOneLineError(err(), "dup.scen:3");
+  std::ofstream(path("iso.scen")) << "version 1\n"
+                                  << "0\tblocked.map\t5\t5\t0\t0\t4\t4\t1\n";
+  EXPECT_EQ(run("solve -m " + data("blocked.map") + " -a '" + path("iso.scen") + "' -k 1"), 2);
+  expectOneLineError(err(), "iso.scen:2");
+  // Unknown solver, bad parameter, bad resolution.
+  EXPECT_EQ(
+      run("solve -m " + data("open-4x4.map") + " -a " + data("open-4x4.scen") + " -k 2 -s astar"),
+      2);
+  EXPECT_EQ(
+      run("solve -m " + data("open-4x4.map") + " -a " + data("open-4x4.scen") + " -k 2 -p bogus=1"),
+      2);
+  expectOneLineError(err(), "bogus");
+  EXPECT_EQ(run("solve -m " + data("open-4x4.map") + " -a " + data("open-4x4.scen") + " -k 2 -r 0"),
+            2);
+}
+
+TEST_F(SolveCli, RoadmapReportsSizes) {
+  ASSERT_EQ(run("roadmap --map " + data("open-4x4.map") + " -r 4 --json"), 0) << err();
+  const auto j = nlohmann::json::parse(out());
+  EXPECT_EQ(j["vertices"], 13 * 13);
+  EXPECT_EQ(j["edges"], 2 * 13 * 12);
+  EXPECT_EQ(run("roadmap --map " + data("truncated.map")), 2);
+  expectOneLineError(err(), "truncated.map:");
+  for (const char* sub :
+       {"roadmap", "solve", "validate", "generate", "experiment", "report", "merge"}) {
+    EXPECT_EQ(run(std::string(sub) + " --help"), 0) << sub;
+  }
+}
+
+}  // namespace
+}  // namespace mrmp

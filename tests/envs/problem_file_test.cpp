@@ -1,0 +1,177 @@
+#include "envs/problem_file.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "envs/movingai.hpp"
+#include "mrmp/error.hpp"
+#include "mrmp/validate.hpp"
+#include "roadmaps/hybrid_grid_roadmap.hpp"
+#include "roadmaps/ompl_lattice_roadmap.hpp"
+#include "solvers/solver_registry.hpp"
+#include "test_support.hpp"
+
+namespace mrmp {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kRoot = MRMP_SOURCE_DIR;
+
+class ProblemFile : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("mrmp_problem_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string write(const std::string& text) {
+    const std::string p = (dir_ / "problem.yaml").string();
+    std::ofstream(p) << text;
+    return p;
+  }
+  fs::path dir_;
+};
+
+std::string robot(const std::string& name, const std::string& urdf, const std::string& start,
+                  const std::string& goal) {
+  return "  - {name: " + name + ", urdf: " + (kRoot / "robots/models" / urdf).string() +
+         ", start: " + start + ", goal: " + goal + "}\n";
+}
+
+// A small mixed team on PRMs in the bundled warehouse: discs, a car and the mesh robot.
+std::string warehouse(int vertices, const std::string& edge_check) {
+  return "workspace:\n  meshes: [{file: " + (kRoot / "envs/data/warehouse.obj").string() +
+         "}]\n  bounds: [0, 0, 10, 10]\nrobots:\n" +
+         robot("disc-a", "disc.urdf", "[1, 1, 0]", "[9, 9, 0]") +
+         robot("disc-b", "disc.urdf", "[9, 9, 0]", "[1, 1, 0]") +
+         robot("car", "car.urdf", "[2.5, 3.65, 0]", "[7.5, 6.35, 3.14]") +
+         robot("wedge", "mesh_robot.urdf", "[7.5, 3.65, 3.14]", "[2.5, 6.35, 0]") +
+         "roadmap: {kind: prm, vertices: " + std::to_string(vertices) +
+         ", k: 8, max_edge_length: 2.0, seed: 7}\nedge_check: " + edge_check + "\n";
+}
+
+TEST_F(ProblemFile, MixedUrdfTeamOnPrmsIsSolvedByEverySolverWithoutSweptCollisions) {
+  const RobotProblem p = loadProblemFile(write(warehouse(120, "swept")));
+  EXPECT_EQ(p.instance.size(), 4u);
+  EXPECT_EQ(p.num_types, 3);
+  EXPECT_EQ(p.edge_check, EdgeCheck::Swept);
+  EXPECT_FALSE(p.instance.roadmap(2).unitDurations() && p.instance.roadmap(0).unitDurations());
+  for (const auto& name : solverNames()) {
+    SCOPED_TRACE(name);
+    auto solver = makeSolver(name);
+    const Termination term = Termination::after(30);
+    const SolveResult r = solver->solve({p.instance, *p.conflicts, term, nullptr});
+    ASSERT_TRUE(r.solved()) << toString(r.status);
+    ValidationOptions vo;
+    vo.edge_check = EdgeCheck::Swept;
+    const auto v = validateSolution(p.instance, r.solution, *p.geometry, vo);
+    EXPECT_TRUE(v.valid) << v.violation;
+  }
+}
+
+TEST_F(ProblemFile, RoadmapsAreDeterministicForASeed) {
+  const std::string file = write(warehouse(120, "midpoint"));
+  const RobotProblem a = loadProblemFile(file);
+  const RobotProblem b = loadProblemFile(file);
+  for (AgentId i = 0; i < a.instance.size(); ++i) {
+    const Roadmap& x = a.instance.roadmap(i);
+    const Roadmap& y = b.instance.roadmap(i);
+    ASSERT_EQ(x.numVertices(), y.numVertices());
+    ASSERT_EQ(x.numEdges(), y.numEdges());
+    for (VertexId v = 0; v < x.numVertices(); ++v) {
+      for (int d = 0; d < x.dimension(); ++d) ASSERT_EQ(x.config(v)[d], y.config(v)[d]);
+    }
+    for (EdgeId e = 0; e < x.numEdges(); ++e) {
+      ASSERT_EQ(x.target(e), y.target(e));
+      ASSERT_EQ(x.duration(e), y.duration(e));
+    }
+  }
+}
+
+TEST_F(ProblemFile, ErrorsNameFileLineAndRobot) {
+  auto expect_parse = [&](const std::string& text, int line, const std::string& needle) {
+    try {
+      loadProblemFile(write(text));
+      ADD_FAILURE() << "no error for: " << needle;
+    } catch (const ParseError& e) {
+      EXPECT_EQ(e.line(), line) << e.what();
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("problem.yaml"), std::string::npos) << e.what();
+    }
+  };
+  const std::string ws = "workspace: {bounds: [0, 0, 6, 6]}\n";
+  const std::string disc = robot("d", "disc.urdf", "[1, 1, 0]", "[5, 5, 0]");
+  expect_parse(ws + "robots:\n" + disc + "roadmap: {kind: prm}\ncolour: blue\n", 5, "colour");
+  expect_parse(ws + "robots:\n" + disc + "roadmap: {kind: rrt}\n", 4, "roadmap.kind");
+  expect_parse(ws + "robots:\n" + disc + "roadmap: {kind: lattice}\n", 4, "rotation: false");
+  expect_parse(ws + "robots:\n  - {name: x, urdf: nowhere.urdf, start: [1, 1], goal: [2, 2]}\n"
+                    "roadmap: {kind: prm}\n",
+               3, "no such file");
+  expect_parse(ws + "robots: [\n", 3, "malformed YAML");  // found at the end of the file
+  expect_parse(ws + "robots:\n" + disc + "roadmap: {kind: prm, vertices: many}\n", 4,
+               "roadmap.vertices");
+  auto expect_input = [&](const std::string& text, const std::string& needle) {
+    try {
+      loadProblemFile(write(text));
+      ADD_FAILURE() << "no error for: " << needle;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  const std::string prm = "roadmap: {kind: prm, vertices: 60, seed: 2}\n";
+  expect_input(ws + "robots:\n" + robot("d", "disc.urdf", "[0.1, 1, 0]", "[5, 5, 0]") + prm,
+               "robot d: start collides");
+  expect_input(ws + "robots:\n" + disc + robot("e", "disc.urdf", "[1.2, 1, 0]", "[4, 4, 0]") + prm,
+               "robots d and e collide at their starts");
+  // A wall splits the room: the roadmap cannot join start and goal.
+  const std::string walled = "workspace:\n  map: " + (kRoot / "tests/data/twocells.map").string() +
+                             "\nrobots:\n" + robot("d", "disc.urdf", "[0.5, 0.5]", "[0.5, 2.5]") +
+                             "rotation: false\nroadmap: {kind: lattice, spacing: 1.0, origin: "
+                             "[0.5, 0.5]}\n";
+  EXPECT_NO_THROW(loadProblemFile(write(walled)));  // joined through the passage at (2, 1)
+}
+
+// The lattice roadmap built through OMPL's state validity (FCL footprint checks through the
+// geometry module) equals the hybrid grid roadmap for the study's square robot.
+TEST(OmplLattice, EqualsTheHybridGridRoadmapOnABundledMap) {
+  const GridMap map = loadMovingAiMap((testing::dataDir() / "blocked.map").string());
+  const Workspace ws = gridWorkspace(map);
+  const RobotBody square = RobotBody::square();
+  const StateValidity valid = [&](const double* c) {
+    return !ws.obstacles->collides(square.obstacleBody(), Pose2{c[0], c[1], 0});
+  };
+  for (int r : {1, 2, 4}) {
+    SCOPED_TRACE("r=" + std::to_string(r));
+    LatticeRoadmapParams lp;
+    lp.points_x = (map.width() - 1) * r + 1;
+    lp.points_y = (map.height() - 1) * r + 1;
+    lp.origin_x = lp.origin_y = 0.5;
+    lp.spacing = 1.0 / r;
+    const Roadmap ompl = buildOmplLatticeRoadmap(lp, valid, nullptr);
+    HybridGridParams hp;
+    hp.resolution = r;
+    const HybridGridRoadmap hybrid = buildHybridGridRoadmap(map, hp);
+    const Roadmap& grid = *hybrid.roadmap;
+    ASSERT_EQ(ompl.numVertices(), grid.numVertices());
+    ASSERT_EQ(ompl.numEdges(), grid.numEdges());
+    for (VertexId v = 0; v < grid.numVertices(); ++v) {
+      ASSERT_EQ(ompl.latticeX(v), grid.latticeX(v));
+      ASSERT_EQ(ompl.latticeY(v), grid.latticeY(v));
+    }
+    for (EdgeId e = 0; e < grid.numEdges(); ++e) ASSERT_EQ(ompl.target(e), grid.target(e));
+  }
+}
+
+TEST(ProblemFiles, BundledExamplesLoad) {
+  for (const char* name : {"open-lattice.yaml"}) {
+    const RobotProblem p = loadProblemFile((kRoot / "examples/problems" / name).string());
+    EXPECT_GT(p.instance.size(), 0u) << name;
+  }
+}
+
+}  // namespace
+}  // namespace mrmp
