@@ -20,6 +20,7 @@
 #include "envs/workspace.hpp"
 #include "mrmp/error.hpp"
 #include "roadmaps/hybrid_grid_roadmap.hpp"
+#include "roadmaps/roadmap_io.hpp"
 
 namespace mrmp::cli {
 namespace {
@@ -31,6 +32,8 @@ struct RoadmapOptions {
   double footprint = 0.5;
   std::string checker = "exact";
   std::string expect;
+  std::string save;
+  std::string graphml;
   bool json = false;
 };
 
@@ -103,6 +106,8 @@ int runSingle(const RoadmapOptions& o) {
   const Built b = buildOne(map, r, o);
   const Roadmap& rm = *b.roadmap.roadmap;
   const std::size_t peak = peakRssBytes();
+  if (!o.save.empty()) saveRoadmap(rm, o.save);
+  if (!o.graphml.empty()) exportGraphMl(rm, o.graphml);
   if (o.json) {
     nlohmann::json j;
     j["map"] = map.name();
@@ -216,6 +221,8 @@ Command addRoadmapCommand(CLI::App& app) {
   sub->add_option("--expect", o->expect,
                   "With --maps-dir: CSV with map,resolution,states columns to compare against "
                   "(exit 1 on any mismatch)");
+  sub->add_option("--save", o->save, "With --map: write the roadmap in mrmp's roadmap format");
+  sub->add_option("--graphml", o->graphml, "With --map: export the roadmap as GraphML");
   sub->add_flag("--json", o->json, "Print JSON");
   return {sub, [o]() {
             if (o->map.empty() && o->maps_dir.empty()) {
@@ -223,6 +230,9 @@ Command addRoadmapCommand(CLI::App& app) {
             }
             if (!o->map.empty() && o->resolutions.size() > 1) {
               throw InputError("roadmap: --map takes a single --resolution");
+            }
+            if ((!o->save.empty() || !o->graphml.empty()) && o->map.empty()) {
+              throw InputError("roadmap: --save and --graphml need --map");
             }
             if (!o->expect.empty() && o->maps_dir.empty()) {
               throw InputError("roadmap: --expect needs --maps-dir");

@@ -1,7 +1,5 @@
 #include "envs/grid_problem.hpp"
 
-#include <limits>
-
 #include "mrmp/error.hpp"
 
 namespace mrmp {
@@ -16,26 +14,7 @@ GridSetting::GridSetting(GridMap map, const GridSettings& settings)
       std::make_shared<const RobotBody>(RobotBody::square(settings.footprint, settings.tolerances));
   workspace_ = gridWorkspace(map_);
 
-  const Roadmap& r = *grid_.roadmap;
-  constexpr auto kNone = std::numeric_limits<std::uint32_t>::max();
-  component_.assign(r.numVertices(), kNone);
-  std::vector<VertexId> queue;
-  std::uint32_t next = 0;
-  for (VertexId s = 0; s < r.numVertices(); ++s) {
-    if (component_[s] != kNone) continue;
-    queue.assign(1, s);
-    component_[s] = next;
-    for (std::size_t i = 0; i < queue.size(); ++i) {
-      for (EdgeId e = r.edgesBegin(queue[i]); e < r.edgesEnd(queue[i]); ++e) {
-        const VertexId u = r.target(e);
-        if (component_[u] == kNone) {
-          component_[u] = next;
-          queue.push_back(u);
-        }
-      }
-    }
-    ++next;
-  }
+  component_ = connectedComponents(*grid_.roadmap);
 }
 
 GridProblem makeGridProblem(std::shared_ptr<const GridSetting> setting, const Scenario& scenario,

@@ -154,28 +154,6 @@ struct RobotEntry {
   int line = 0;
 };
 
-// Connected component of every vertex.
-std::vector<std::uint32_t> components(const Roadmap& r) {
-  std::vector<std::uint32_t> comp(r.numVertices(), std::uint32_t(-1));
-  std::uint32_t next = 0;
-  std::vector<VertexId> queue;
-  for (VertexId s = 0; s < r.numVertices(); ++s) {
-    if (comp[s] != std::uint32_t(-1)) continue;
-    comp[s] = next;
-    queue.assign(1, s);
-    for (std::size_t i = 0; i < queue.size(); ++i) {
-      for (EdgeId e = r.edgesBegin(queue[i]); e < r.edgesEnd(queue[i]); ++e) {
-        if (comp[r.target(e)] == std::uint32_t(-1)) {
-          comp[r.target(e)] = next;
-          queue.push_back(r.target(e));
-        }
-      }
-    }
-    ++next;
-  }
-  return comp;
-}
-
 }  // namespace
 
 RobotProblem loadProblemFile(const std::string& path, std::optional<EdgeCheck> edge_check) {
@@ -333,7 +311,7 @@ RobotProblem loadProblemFile(const std::string& path, std::optional<EdgeCheck> e
           buildPrmRoadmapWith(space, cb, state_valid, motion_valid, prm, timing, required));
       for (std::size_t j = 0; j < required.size(); ++j) ids.push_back(VertexId(j));
     }
-    const auto comp = components(*roadmap);
+    const auto comp = connectedComponents(*roadmap);
     for (std::size_t m = 0; m < idx.size(); ++m) {
       const RobotEntry& e = robots[idx[m]];
       Agent& a = p.instance.agents[idx[m]];

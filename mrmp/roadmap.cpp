@@ -50,6 +50,29 @@ std::size_t Roadmap::memoryBytes() const noexcept {
          lattice_y_.capacity() * sizeof(std::int32_t) + row_begin_.capacity() * sizeof(VertexId);
 }
 
+std::vector<std::uint32_t> connectedComponents(const Roadmap& roadmap) {
+  constexpr auto kNone = std::uint32_t(-1);
+  std::vector<std::uint32_t> component(roadmap.numVertices(), kNone);
+  std::vector<VertexId> queue;
+  std::uint32_t next = 0;
+  for (VertexId s = 0; s < roadmap.numVertices(); ++s) {
+    if (component[s] != kNone) continue;
+    component[s] = next;
+    queue.assign(1, s);
+    for (std::size_t i = 0; i < queue.size(); ++i) {
+      for (EdgeId e = roadmap.edgesBegin(queue[i]); e < roadmap.edgesEnd(queue[i]); ++e) {
+        const VertexId u = roadmap.target(e);
+        if (component[u] == kNone) {
+          component[u] = next;
+          queue.push_back(u);
+        }
+      }
+    }
+    ++next;
+  }
+  return component;
+}
+
 RoadmapBuilder::RoadmapBuilder(ConfigSpace space) : space_(space), dim_(configDimension(space)) {}
 
 void RoadmapBuilder::reserve(std::size_t vertices, std::size_t edges) {

@@ -110,6 +110,10 @@ class Roadmap {
   std::vector<VertexId> row_begin_;  // lattice rows: first vertex of each row (vertices row-major)
 };
 
+/// The connected component of every vertex of `roadmap` (components numbered from 0 in order of
+/// their smallest vertex).
+std::vector<std::uint32_t> connectedComponents(const Roadmap& roadmap);
+
 /// Collects vertices and undirected edges, then produces an immutable Roadmap.
 class RoadmapBuilder {
  public:

@@ -1,4 +1,5 @@
 #include "roadmaps/ompl_lattice_roadmap.hpp"
+#include "roadmaps/detail/quiet_ompl.hpp"
 
 #include <cmath>
 #include <cstdint>
@@ -19,18 +20,6 @@ namespace {
 
 namespace ob = ompl::base;
 using R2State = ob::RealVectorStateSpace::StateType;
-
-// Silences OMPL's console for its lifetime and then restores the previous log level.
-class QuietOmpl {
- public:
-  QuietOmpl() : saved_(ompl::msg::getLogLevel()) { ompl::msg::setLogLevel(ompl::msg::LOG_NONE); }
-  ~QuietOmpl() { ompl::msg::setLogLevel(saved_); }
-  QuietOmpl(const QuietOmpl&) = delete;
-  QuietOmpl& operator=(const QuietOmpl&) = delete;
-
- private:
-  ompl::msg::LogLevel saved_;
-};
 
 // OMPL state validity through the caller's predicate.
 class PredicateValidityChecker : public ob::StateValidityChecker {
@@ -195,7 +184,7 @@ Roadmap build(const LatticeRoadmapParams& p, LatticeChecker& check) {
 Roadmap buildOmplLatticeRoadmap(const LatticeRoadmapParams& params, const StateValidity& valid,
                                 const MotionValidity* motion_valid) {
   checkParams(params, valid);
-  const QuietOmpl quiet;
+  const detail::QuietOmpl quiet;
   try {
     LatticeChecker check(params, valid, motion_valid);
     return build(params, check);

@@ -1,4 +1,5 @@
 #include "roadmaps/prm_roadmap.hpp"
+#include "roadmaps/detail/quiet_ompl.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -29,18 +30,6 @@ namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
 constexpr double kPi = 3.14159265358979323846;
-
-// Silences OMPL's console for its lifetime and then restores the previous log level.
-class QuietOmpl {
- public:
-  QuietOmpl() : saved_(ompl::msg::getLogLevel()) { ompl::msg::setLogLevel(ompl::msg::LOG_NONE); }
-  ~QuietOmpl() { ompl::msg::setLogLevel(saved_); }
-  QuietOmpl(const QuietOmpl&) = delete;
-  QuietOmpl& operator=(const QuietOmpl&) = delete;
-
- private:
-  ompl::msg::LogLevel saved_;
-};
 
 // Yaw in [-pi, pi).
 double normalizeYaw(double yaw) {
@@ -276,7 +265,7 @@ Roadmap buildPrmRoadmapWith(ConfigSpace space, const ConfigBounds& bounds,
   SampleSource source{std::mt19937_64(params.seed),
                       prepareRequired(space, bounds, state_valid, required), 0};
 
-  const QuietOmpl quiet;
+  const detail::QuietOmpl quiet;
   auto si = std::make_shared<ob::SpaceInformation>(makeStateSpace(space, bounds));
   si->setStateValidityChecker(
       std::make_shared<PredicateValidityChecker>(si.get(), space, state_valid));

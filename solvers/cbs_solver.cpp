@@ -8,16 +8,20 @@
 namespace mrmp {
 
 CbsSolver::Params CbsSolver::Params::fromList(const ParamList& list) {
-  rejectUnknown("cbs", list, {"ll_max_expansions"});
+  rejectUnknown("cbs", list, {"ll_max_expansions", "hl_conflict_ties", "ll_cat"});
   Params p;
   for (const auto& [k, v] : list) {
     if (k == "ll_max_expansions") p.low_level.max_expansions = parseUnsigned(k, v);
+    if (k == "hl_conflict_ties") p.conflict_ties = parseBool(k, v);
+    if (k == "ll_cat") p.avoidance_table = parseBool(k, v);
   }
   return p;
 }
 
 ParamList CbsSolver::Params::toList() const {
-  return {{"ll_max_expansions", std::to_string(low_level.max_expansions)}};
+  return {{"ll_max_expansions", std::to_string(low_level.max_expansions)},
+          {"hl_conflict_ties", conflict_ties ? "true" : "false"},
+          {"ll_cat", avoidance_table ? "true" : "false"}};
 }
 
 namespace {
@@ -71,7 +75,7 @@ SolveResult CbsSolver::solve(const SolveInput& input) {
   long long root_cost = 0;
   for (const Path& p : pool) root_cost += arrivalTime(p);
   std::uint32_t root_conflicts = 0;
-  for (AgentId a = 0; a < n; ++a) {
+  for (AgentId a = 0; a < n && params_.conflict_ties; ++a) {
     for (AgentId b = a + 1; b < n; ++b) {
       root_conflicts += input.conflicts.pathsConflict(a, pool[a], b, pool[b]) ? 1 : 0;
     }
@@ -132,17 +136,17 @@ SolveResult CbsSolver::solve(const SolveInput& input) {
         if (nodes[i].constraint.agent == a) table.add(nodes[i].constraint, inst.roadmap(a));
       }
       cat.clear();
-      for (AgentId b = 0; b < n; ++b) {
+      for (AgentId b = 0; b < n && params_.avoidance_table; ++b) {
         if (b != a) cat.addPath(inst.roadmap(b), solution[b]);
       }
-      LowLevelResult r = session.plan(a, table, &cat);
+      LowLevelResult r = session.plan(a, table, params_.avoidance_table ? &cat : nullptr);
       if (r.status == LowLevelStatus::Stopped) {
         return session.finish(statusFor(input.termination.check()));
       }
       if (r.status != LowLevelStatus::Found) continue;  // this branch has no solution
       const long long cost = nodes[id].cost - arrivalTime(pool[path_of[a]]) + arrivalTime(r.path);
       // Conflicting pairs of the child: the parent's, with agent a's pairs recounted.
-      const std::uint32_t conflicts = session.timeConflicts([&] {
+      const std::uint32_t conflicts = !params_.conflict_ties ? 0 : session.timeConflicts([&] {
         found.clear();
         input.conflicts.conflictsWith(solution, a, solution[a], found);
         std::uint32_t k = nodes[id].conflicts - std::uint32_t(found.size());

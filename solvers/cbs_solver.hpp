@@ -12,9 +12,14 @@
 /// t, or the edge (a wait counting as the edge (v, v)) it is traversing, at the time it started
 /// it. At resolution >= 2 the two agents may be on different vertices.
 ///
+/// Tie-breaking, as in Sharon et al.: between constraint-tree nodes of equal cost, fewer
+/// conflicting pairs of agents first, then the most recently generated node; in the low level,
+/// between paths of equal cost, fewer conflicts with the other agents' current paths (a conflict
+/// avoidance table). Both only order equally good choices, so they never change the cost; each
+/// can be switched off ("hl_conflict_ties", "ll_cat").
+///
 /// Guarantees: optimal (minimum sum of costs) under the conflict model, and complete for
-/// solvable instances given enough time. Ties between nodes of equal cost go to the most
-/// recently generated node.
+/// solvable instances given enough time (with "ll_max_expansions" = 0).
 
 #include "solvers/solver.hpp"
 #include "solvers/space_time_astar.hpp"
@@ -26,7 +31,9 @@ class CbsSolver : public Solver {
  public:
   /// Parameters of CBS.
   struct Params {
-    LowLevelParams low_level;  ///< "ll_max_expansions"
+    LowLevelParams low_level;     ///< "ll_max_expansions"
+    bool conflict_ties = true;    ///< "hl_conflict_ties": equal-cost nodes by conflicting pairs
+    bool avoidance_table = true;  ///< "ll_cat": low-level ties by conflicts with other paths
 
     /// Reads key/value pairs; throws InputError for an unknown key or a bad value.
     static Params fromList(const ParamList& list);

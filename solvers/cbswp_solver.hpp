@@ -23,7 +23,8 @@ class CbswpSolver : public Solver {
  public:
   /// Parameters of CBSw/P.
   struct Params {
-    LowLevelParams low_level;  ///< "ll_max_expansions"
+    LowLevelParams low_level;     ///< "ll_max_expansions"
+    bool avoidance_table = true;  ///< "ll_cat": low-level ties by conflicts with lower agents
     static Params fromList(const ParamList& list);
     ParamList toList() const;
   };

@@ -49,8 +49,12 @@ struct Priorities {
 
 class Search {
  public:
-  Search(const SolveInput& input, PriorityOrder order, const LowLevelParams& ll)
-      : input_(input), order_(order), session_(input, ll), n_(AgentId(input.instance.size())) {}
+  Search(const SolveInput& input, PriorityOrder order, const LowLevelParams& ll, bool cat)
+      : input_(input),
+        order_(order),
+        use_cat_(cat),
+        session_(input, ll),
+        n_(AgentId(input.instance.size())) {}
 
   SolveResult run();
 
@@ -66,6 +70,7 @@ class Search {
 
   const SolveInput& input_;
   PriorityOrder order_;
+  bool use_cat_;
   SolveSession session_;
   AgentId n_;
   std::vector<Node> nodes_;
@@ -109,10 +114,10 @@ bool Search::replan(AgentId a, const Priorities& pr, const std::vector<std::uint
   }
   // Agents that are not above `a` are soft obstacles: ties go to paths that avoid them.
   cat_.clear();
-  for (AgentId b = 0; b < n_; ++b) {
+  for (AgentId b = 0; b < n_ && use_cat_; ++b) {
     if (b != a && !mark_[b]) cat_.addPath(inst.roadmap(b), pool_[path_of[b]]);
   }
-  LowLevelResult r = session_.plan(a, table_, &cat_);
+  LowLevelResult r = session_.plan(a, table_, use_cat_ ? &cat_ : nullptr);
   if (r.status == LowLevelStatus::Stopped) {
     stop = input_.termination.check();
     if (stop == StopReason::None) stop = StopReason::Deadline;
@@ -275,8 +280,8 @@ SolveResult Search::run() {
 }  // namespace
 
 SolveResult prioritySearch(const SolveInput& input, PriorityOrder order,
-                           const LowLevelParams& low_level) {
-  Search search(input, order, low_level);
+                           const LowLevelParams& low_level, bool avoidance_table) {
+  Search search(input, order, low_level, avoidance_table);
   return search.run();
 }
 

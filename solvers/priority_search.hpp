@@ -18,7 +18,9 @@ enum class PriorityOrder : std::uint8_t {
 /// child the lower agent is replanned, then, in topological order, every agent below it whose
 /// path now conflicts with an agent above it, each avoiding the paths of all agents above it
 /// (PBS's plan update). Children with a priority cycle or a failed replan are pruned.
+/// With `avoidance_table`, the low level breaks ties between equally short paths by fewer
+/// conflicts with the agents that are not above it (a conflict avoidance table).
 SolveResult prioritySearch(const SolveInput& input, PriorityOrder order,
-                           const LowLevelParams& low_level);
+                           const LowLevelParams& low_level, bool avoidance_table);
 
 }  // namespace mrmp::detail

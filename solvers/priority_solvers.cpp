@@ -8,35 +8,42 @@
 namespace mrmp {
 namespace {
 
-LowLevelParams lowLevelFromList(const std::string& solver, const ParamList& list) {
-  rejectUnknown(solver, list, {"ll_max_expansions"});
-  LowLevelParams p;
+// Both solvers take the same parameters.
+template <class P>
+P priorityParams(const std::string& solver, const ParamList& list) {
+  rejectUnknown(solver, list, {"ll_max_expansions", "ll_cat"});
+  P p;
   for (const auto& [k, v] : list) {
-    if (k == "ll_max_expansions") p.max_expansions = parseUnsigned(k, v);
+    if (k == "ll_max_expansions") p.low_level.max_expansions = parseUnsigned(k, v);
+    if (k == "ll_cat") p.avoidance_table = parseBool(k, v);
   }
   return p;
 }
 
-ParamList lowLevelToList(const LowLevelParams& p) {
-  return {{"ll_max_expansions", std::to_string(p.max_expansions)}};
+template <class P>
+ParamList priorityList(const P& p) {
+  return {{"ll_max_expansions", std::to_string(p.low_level.max_expansions)},
+          {"ll_cat", p.avoidance_table ? "true" : "false"}};
 }
 
 }  // namespace
 
 CbswpSolver::Params CbswpSolver::Params::fromList(const ParamList& list) {
-  return Params{lowLevelFromList("cbswp", list)};
+  return priorityParams<Params>("cbswp", list);
 }
-ParamList CbswpSolver::Params::toList() const { return lowLevelToList(low_level); }
+ParamList CbswpSolver::Params::toList() const { return priorityList(*this); }
 SolveResult CbswpSolver::solve(const SolveInput& input) {
-  return detail::prioritySearch(input, detail::PriorityOrder::BestFirst, params_.low_level);
+  return detail::prioritySearch(input, detail::PriorityOrder::BestFirst, params_.low_level,
+                                params_.avoidance_table);
 }
 
 PbsSolver::Params PbsSolver::Params::fromList(const ParamList& list) {
-  return Params{lowLevelFromList("pbs", list)};
+  return priorityParams<Params>("pbs", list);
 }
-ParamList PbsSolver::Params::toList() const { return lowLevelToList(low_level); }
+ParamList PbsSolver::Params::toList() const { return priorityList(*this); }
 SolveResult PbsSolver::solve(const SolveInput& input) {
-  return detail::prioritySearch(input, detail::PriorityOrder::DepthFirst, params_.low_level);
+  return detail::prioritySearch(input, detail::PriorityOrder::DepthFirst, params_.low_level,
+                                params_.avoidance_table);
 }
 
 }  // namespace mrmp

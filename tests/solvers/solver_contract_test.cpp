@@ -47,8 +47,9 @@ GridProblem makeProblem(const GridMap& map, int r, const std::vector<Cells>& age
   return makeGridProblem(setting, scen, int(agents.size()));
 }
 
-SolveResult solveWith(const std::string& solver, const GridProblem& p, double seconds) {
-  auto s = makeSolver(solver);
+SolveResult solveWith(const std::string& solver, const GridProblem& p, double seconds,
+                      const ParamList& params = {}) {
+  auto s = makeSolver(solver, params);
   Termination term = Termination::after(seconds);
   return s->solve(SolveInput{p.instance, *p.conflicts, term, nullptr});
 }
@@ -120,6 +121,12 @@ TEST(SolverContract, AgreesWithBruteForceOnRandomTinyInstances) {
       if (name == "cbs") {
         ASSERT_TRUE(res.solved()) << toString(res.status);
         EXPECT_EQ(sumOfCosts(res.solution), *optimum);
+        // Tie-breaking never changes the optimum.
+        const SolveResult plain =
+            solveWith(name, p, 20, {{"ll_cat", "false"}, {"hl_conflict_ties", "false"}});
+        ASSERT_TRUE(plain.solved()) << toString(plain.status);
+        expectValid(p, plain);
+        EXPECT_EQ(sumOfCosts(plain.solution), *optimum);
       }
       if (res.solved()) {
         expectValid(p, res);
