@@ -78,7 +78,7 @@ TEST(SeriesSchedule, PlanIsSortedAndComplete) {
   ASSERT_EQ(series.size(), 3u * 3u * 4u * 2u * 2u);
   EXPECT_EQ(series.front().map_name, "m0");
   EXPECT_EQ(series.front().scenario_file, "/data/m0-random-1.scen");
-  EXPECT_EQ(series.front().params_text, "ll_max_expansions=0");
+  EXPECT_EQ(series.front().params_text, "ll_max_expansions=0;hl_conflict_ties=true;ll_cat=true");
   std::set<std::string> keys;
   for (const Series& s : series) keys.insert(s.key());
   EXPECT_EQ(keys.size(), series.size());
