@@ -1,7 +1,12 @@
 // Runs the built `mrmp solve`, `validate` and `roadmap` on the bundled data: exit codes, JSON
 // keys, plan files, and one-line errors for bad input.
 
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <nlohmann/json.hpp>
+
+#include <cstdio>
 
 #include "cli_fixture.hpp"
 
@@ -82,6 +87,31 @@ TEST_F(SolveCli, UnsolvedWithinTheLimitsExitsOne) {
                 " -k 2 --node-limit 20 --json"),
             1);
   EXPECT_EQ(nlohmann::json::parse(out())["status"], "node_limit");
+}
+
+TEST_F(SolveCli, CtrlCStopsASolveCleanly) {
+  // An unsolvable instance with a long time limit, interrupted after half a second.
+  const std::string cli = testing::cliPath().string();
+  const std::string map = (testing::dataDir() / "corridor-1x6.map").string();
+  const std::string scen = (testing::dataDir() / "swap.scen").string();
+  const std::string out_file = path("stdout");
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    if (!std::freopen(out_file.c_str(), "w", stdout)) _exit(99);
+    execl(cli.c_str(), cli.c_str(), "solve", "-m", map.c_str(), "-a", scen.c_str(), "-k", "2", "-t",
+          "600", "--json", static_cast<char*>(nullptr));
+    _exit(98);
+  }
+  usleep(500000);
+  kill(pid, SIGINT);
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 1);
+  const auto j = nlohmann::json::parse(out());
+  EXPECT_EQ(j["status"], "interrupted");
+  EXPECT_LT(j["runtime_s"].get<double>(), 5.0);
 }
 
 TEST_F(SolveCli, BadInputIsOneLineAndExitCodeTwo) {
