@@ -1,5 +1,7 @@
 #include "solvers/cbs_solver.hpp"
 
+#include <algorithm>
+#include <numeric>
 #include <queue>
 
 #include "mrmp/constraint.hpp"
@@ -28,13 +30,15 @@ namespace {
 
 constexpr std::uint32_t kNoParent = std::uint32_t(-1);
 
-// A constraint-tree node: the constraint added over its parent and the replanned path.
+// A constraint-tree node: the constraint added over its parent and the replanned path, with
+// the earliest conflict of every pair of agents in conflict (kept until the node is expanded:
+// a child's list is its parent's with the replanned agent's pairs recomputed).
 struct Node {
   std::uint32_t parent;
   Constraint constraint;  // unused at the root
   std::uint32_t path;     // index into the path pool (agent = constraint.agent)
   long long cost;
-  std::uint32_t conflicts;  // pairs of agents in conflict
+  std::vector<Conflict> conflicts;
 };
 
 struct Frontier {
@@ -74,20 +78,27 @@ SolveResult CbsSolver::solve(const SolveInput& input) {
   }
   long long root_cost = 0;
   for (const Path& p : pool) root_cost += arrivalTime(p);
-  std::uint32_t root_conflicts = 0;
-  for (AgentId a = 0; a < n && params_.conflict_ties; ++a) {
-    for (AgentId b = a + 1; b < n; ++b) {
-      root_conflicts += input.conflicts.pathsConflict(a, pool[a], b, pool[b]) ? 1 : 0;
+  Solution solution(pool.begin(), pool.end());
+  std::vector<Conflict> root_conflicts;
+  session.timeConflicts([&] {
+    for (AgentId a = 0; a < n; ++a) {
+      found.clear();
+      input.conflicts.conflictsWith(solution, a, solution[a], found);
+      for (const Conflict& c : found) {
+        if (c.a == a) root_conflicts.push_back(c);  // each pair once
+      }
     }
-  }
-  nodes.push_back(Node{kNoParent, Constraint{}, 0, root_cost, root_conflicts});
+    return 0;
+  });
+  const auto root_count = std::uint32_t(root_conflicts.size());
+  nodes.push_back(Node{kNoParent, Constraint{}, 0, root_cost, std::move(root_conflicts)});
   SolveStats& stats = session.stats();
   stats.hl_generated = 1;
 
   std::priority_queue<Frontier> open;
-  open.push({root_cost, root_conflicts, 0});
-  Solution solution(n);
-  std::vector<std::uint32_t> path_of(n);
+  open.push({root_cost, params_.conflict_ties ? root_count : 0, 0});
+  std::vector<std::uint32_t> path_of(n), current_of(n);
+  std::iota(current_of.begin(), current_of.end(), 0);
   std::vector<char> have(n);
 
   // The paths of node i: for each agent, the deepest replanned path on the way to the root.
@@ -116,10 +127,14 @@ SolveResult CbsSolver::solve(const SolveInput& input) {
     open.pop();
     ++stats.hl_expanded;
     collect(id);
-    for (AgentId a = 0; a < n; ++a) solution[a] = pool[path_of[a]];
-    const std::optional<Conflict> conflict =
-        session.timeConflicts([&] { return input.conflicts.firstConflict(solution); });
-    if (!conflict) return session.finish(SolveStatus::Solved, std::move(solution));
+    for (AgentId a = 0; a < n; ++a) {
+      if (current_of[a] != path_of[a]) solution[a] = pool[current_of[a] = path_of[a]];
+    }
+    // The earliest conflict of the solution is the earliest of its pairs' earliest conflicts.
+    std::vector<Conflict> node_conflicts = std::move(nodes[id].conflicts);
+    if (node_conflicts.empty()) return session.finish(SolveStatus::Solved, std::move(solution));
+    const Conflict* conflict =
+        &*std::min_element(node_conflicts.begin(), node_conflicts.end(), earlier);
 
     const bool motion = conflict->kind == ConflictKind::Motion;
     const Constraint branches[2] = {
@@ -145,18 +160,20 @@ SolveResult CbsSolver::solve(const SolveInput& input) {
       }
       if (r.status != LowLevelStatus::Found) continue;  // this branch has no solution
       const long long cost = nodes[id].cost - arrivalTime(pool[path_of[a]]) + arrivalTime(r.path);
-      // Conflicting pairs of the child: the parent's, with agent a's pairs recounted.
-      const std::uint32_t conflicts = !params_.conflict_ties ? 0 : session.timeConflicts([&] {
-        found.clear();
-        input.conflicts.conflictsWith(solution, a, solution[a], found);
-        std::uint32_t k = nodes[id].conflicts - std::uint32_t(found.size());
-        found.clear();
-        input.conflicts.conflictsWith(solution, a, r.path, found);
-        return k + std::uint32_t(found.size());
+      // The child's conflicts: the parent's without agent a's pairs, plus a's new ones.
+      std::vector<Conflict> child_conflicts;
+      session.timeConflicts([&] {
+        for (const Conflict& k : node_conflicts) {
+          if (k.a != a && k.b != a) child_conflicts.push_back(k);
+        }
+        input.conflicts.conflictsWith(solution, a, r.path, child_conflicts);
+        return 0;
       });
+      const auto count = std::uint32_t(child_conflicts.size());
       pool.push_back(std::move(r.path));
-      nodes.push_back(Node{id, c, std::uint32_t(pool.size() - 1), cost, conflicts});
-      open.push({cost, conflicts, std::uint32_t(nodes.size() - 1)});
+      nodes.push_back(
+          Node{id, c, std::uint32_t(pool.size() - 1), cost, std::move(child_conflicts)});
+      open.push({cost, params_.conflict_ties ? count : 0, std::uint32_t(nodes.size() - 1)});
       ++stats.hl_generated;
     }
   }
