@@ -250,36 +250,49 @@ std::optional<Conflict> LatticeConflictChecker::firstConflict(const Solution& so
   return std::nullopt;
 }
 
+std::optional<Conflict> LatticeConflictChecker::pairConflict(AgentId lo, const Path& plo,
+                                                             AgentId hi, const Path& phi) const {
+  const Stencils& st = stencils(lo, hi);
+  const int reach = std::max(2 * st.rv, st.rm);  // half units beyond which nothing conflicts
+  const Timestep horizon = std::max(endTime(plo), endTime(phi));
+  auto place = [&](const Path& p, Timestep t) {
+    const std::size_t i = std::min<std::size_t>(t, p.size() - 1);
+    const VertexId u = p[i].vertex;
+    const VertexId v = p[std::min(i + 1, p.size() - 1)].vertex;
+    return u == v ? vertexPlace(u) : Place{u, roadmap_->findEdge(u, v), 0};
+  };
+  for (Timestep t = 0; t <= horizon;) {
+    const Occupancy x = stateOf(plo, t), y = stateOf(phi, t);
+    if (statesConflict(lo, x, hi, y)) {
+      return Conflict{ConflictKind::Vertex,
+                      t,
+                      lo,
+                      hi,
+                      vertexPlace(plo[std::min<std::size_t>(t, plo.size() - 1)].vertex),
+                      vertexPlace(phi[std::min<std::size_t>(t, phi.size() - 1)].vertex)};
+    }
+    if (t == horizon) break;
+    if (motionsConflict(lo, motionOf(plo, t), hi, motionOf(phi, t))) {
+      return Conflict{ConflictKind::Motion, t, lo, hi, place(plo, t), place(phi, t)};
+    }
+    // Each agent moves at most 2 half units per axis and timestep, so the gap closes by at most
+    // 4 per timestep (and a motion's midpoint lies within 2 of its start): skip the timesteps
+    // at which the two cannot have come within reach.
+    const int gap = std::max(std::abs(x.hx - y.hx), std::abs(x.hy - y.hy));
+    t += std::max(1, (gap - reach - 1) / 4);
+  }
+  return std::nullopt;
+}
+
 void LatticeConflictChecker::conflictsWith(const Solution& solution, AgentId a, const Path& path_a,
                                            std::vector<Conflict>& out) const {
   checkUnitPath(path_a);
   for (AgentId b = 0; b < solution.size(); ++b) {
     if (b == a) continue;
-    const Path& pb = solution[b];
-    checkUnitPath(pb);
-    const Timestep horizon = std::max(endTime(path_a), endTime(pb));
-    for (Timestep t = 0; t <= horizon; ++t) {
-      const AgentId lo = std::min(a, b), hi = std::max(a, b);
-      const Path& plo = lo == a ? path_a : pb;
-      const Path& phi = lo == a ? pb : path_a;
-      if (statesConflict(lo, stateOf(plo, t), hi, stateOf(phi, t))) {
-        out.push_back(Conflict{ConflictKind::Vertex, t, lo, hi,
-                               vertexPlace(plo[std::min<std::size_t>(t, plo.size() - 1)].vertex),
-                               vertexPlace(phi[std::min<std::size_t>(t, phi.size() - 1)].vertex)});
-        break;
-      }
-      if (t == horizon) break;
-      if (motionsConflict(lo, motionOf(plo, t), hi, motionOf(phi, t))) {
-        auto place = [&](const Path& p) {
-          const std::size_t i = std::min<std::size_t>(t, p.size() - 1);
-          const VertexId u = p[i].vertex;
-          const VertexId v = p[std::min(i + 1, p.size() - 1)].vertex;
-          return u == v ? vertexPlace(u) : Place{u, roadmap_->findEdge(u, v), 0};
-        };
-        out.push_back(Conflict{ConflictKind::Motion, t, lo, hi, place(plo), place(phi)});
-        break;
-      }
-    }
+    checkUnitPath(solution[b]);
+    const auto c =
+        a < b ? pairConflict(a, path_a, b, solution[b]) : pairConflict(b, solution[b], a, path_a);
+    if (c) out.push_back(*c);
   }
 }
 
@@ -287,12 +300,7 @@ bool LatticeConflictChecker::pathsConflict(AgentId a, const Path& pa, AgentId b,
                                            const Path& pb) const {
   checkUnitPath(pa);
   checkUnitPath(pb);
-  const Timestep horizon = std::max(endTime(pa), endTime(pb));
-  for (Timestep t = 0; t <= horizon; ++t) {
-    if (statesConflict(a, stateOf(pa, t), b, stateOf(pb, t))) return true;
-    if (t < horizon && motionsConflict(a, motionOf(pa, t), b, motionOf(pb, t))) return true;
-  }
-  return false;
+  return a < b ? pairConflict(a, pa, b, pb).has_value() : pairConflict(b, pb, a, pa).has_value();
 }
 
 void LatticeConflictChecker::conflictingStates(AgentId self, const Place& place, AgentId other,

@@ -55,6 +55,9 @@ class LatticeConflictChecker : public ConflictChecker {
   Occupancy motionOf(const Path& p, Timestep t) const noexcept;
   bool statesConflict(AgentId a, const Occupancy& x, AgentId b, const Occupancy& y) const noexcept;
   bool motionsConflict(AgentId a, const Occupancy& x, AgentId b, const Occupancy& y) const noexcept;
+  // The earliest conflict of agents lo < hi on paths plo and phi.
+  std::optional<Conflict> pairConflict(AgentId lo, const Path& plo, AgentId hi,
+                                       const Path& phi) const;
 
   const Roadmap* roadmap_ = nullptr;
   EdgeCheck edge_check_;
