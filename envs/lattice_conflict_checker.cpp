@@ -27,6 +27,12 @@ struct LatticeConflictChecker::Stencils {
   int rm = 0;  // motion offsets (half units) within [-rm, rm]
   bool swept = false;
   std::vector<std::uint8_t> motion;  // midpoint: (2 rm + 1)^2; swept: 81 of them
+  // Per move direction of the first agent: the moves of the second that collide with it, as
+  // offsets of their start from the first move's start and their direction.
+  struct Move {
+    int ox, oy, dir;
+  };
+  std::vector<Move> motion_list[kNumDirs];
 
   int vertexIndex(int dx, int dy) const { return (dy + rv) * (2 * rv + 1) + (dx + rv); }
   bool vertexHit(int dx, int dy) const {
@@ -41,6 +47,30 @@ struct LatticeConflictChecker::Stencils {
   bool motionHit(int da, int db, int dx, int dy) const {
     if (dx < -rm || dx > rm || dy < -rm || dy > rm) return false;
     return motion[motionIndex(da, db, dx, dy)] != 0;
+  }
+  // Fills motion_list[da]. A move from lattice point (0, 0) in direction da has its midpoint at
+  // (dirX(da), dirY(da)) half units; every move of the second agent whose midpoint lies within
+  // the stencil is tested.
+  void listMoves(int da, const std::vector<bool>& used) {
+    const int hx0 = dirX(da), hy0 = dirY(da);
+    for (int dy = -rm; dy <= rm; ++dy) {
+      for (int dx = -rm; dx <= rm; ++dx) {
+        const int hx = hx0 + dx, hy = hy0 + dy;
+        // Moves through midpoint (hx, hy) half units: from floor(h / 2) or the point beyond.
+        const int lx = hx >> 1, ly = hy >> 1;
+        const bool odd_x = (hx & 1) != 0, odd_y = (hy & 1) != 0;
+        for (int sx = 0; sx <= int(odd_x); ++sx) {
+          for (int sy = 0; sy <= int(odd_y); ++sy) {
+            // Start (lx + sx, ly + sy), end mirrored through the midpoint.
+            const int mx = odd_x ? 1 - 2 * sx : 0, my = odd_y ? 1 - 2 * sy : 0;
+            const int db = dirCode(mx, my);
+            if (used[db] && motionHit(da, db, dx, dy)) {
+              motion_list[da].push_back(Move{lx + sx, ly + sy, db});
+            }
+          }
+        }
+      }
+    }
   }
 };
 
@@ -133,6 +163,9 @@ LatticeConflictChecker::LatticeConflictChecker(const Instance& instance,
             }
           }
         }
+      }
+      for (int da = 0; da < kNumDirs; ++da) {
+        if (used[da]) st->listMoves(da, used);
       }
       pairs_[std::size_t(ta) * num_types_ + tb] = std::move(st);
     }
@@ -316,51 +349,26 @@ void LatticeConflictChecker::conflictingStates(AgentId self, const Place& place,
 void LatticeConflictChecker::conflictingMotions(AgentId self, const Place& motion, AgentId other,
                                                 std::vector<Place>& out) const {
   const Stencils& st = stencils(self, other);
-  Occupancy x;
-  if (motion.atVertex()) {
-    const VertexId v = motion.vertex;
-    x = Occupancy{2 * roadmap_->latticeX(v), 2 * roadmap_->latticeY(v), kWaitDir};
-  } else {
-    const VertexId u = roadmap_->source(motion.edge), v = roadmap_->target(motion.edge);
-    const int ux = roadmap_->latticeX(u), uy = roadmap_->latticeY(u);
-    const int vx = roadmap_->latticeX(v), vy = roadmap_->latticeY(v);
-    x = Occupancy{ux + vx, uy + vy, dirCode(vx - ux, vy - uy)};
+  VertexId u0 = motion.vertex;
+  int da = kWaitDir;
+  if (!motion.atVertex()) {
+    u0 = roadmap_->source(motion.edge);
+    const VertexId v = roadmap_->target(motion.edge);
+    da = dirCode(roadmap_->latticeX(v) - roadmap_->latticeX(u0),
+                 roadmap_->latticeY(v) - roadmap_->latticeY(u0));
   }
-  auto emit = [&](int x0, int y0, int x1, int y1, int dx, int dy) {
-    // The move from lattice point (x0, y0) to (x1, y1), whose midpoint is at offset (dx, dy).
-    const int db = dirCode(x1 - x0, y1 - y0);
-    if (!st.motionHit(x.dir, db, dx, dy)) return;
-    const VertexId u = roadmap_->latticeVertex(x0, y0);
-    if (u == kNoVertex) return;
-    if (db == kWaitDir) {
+  const int ux = roadmap_->latticeX(u0), uy = roadmap_->latticeY(u0);
+  for (const Stencils::Move& m : st.motion_list[da]) {
+    const VertexId u = roadmap_->latticeVertex(ux + m.ox, uy + m.oy);
+    if (u == kNoVertex) continue;
+    if (m.dir == kWaitDir) {
       out.push_back(vertexPlace(u));
-      return;
+      continue;
     }
-    const VertexId v = roadmap_->latticeVertex(x1, y1);
-    if (v == kNoVertex) return;
+    const VertexId v = roadmap_->latticeVertex(ux + m.ox + dirX(m.dir), uy + m.oy + dirY(m.dir));
+    if (v == kNoVertex) continue;
     const EdgeId e = roadmap_->findEdge(u, v);
     if (e != kNoEdge) out.push_back(Place{u, e, 0});
-  };
-  for (int dy = -st.rm; dy <= st.rm; ++dy) {
-    for (int dx = -st.rm; dx <= st.rm; ++dx) {
-      const int hx = x.hx + dx, hy = x.hy + dy;
-      const bool ox = (hx & 1) != 0, oy = (hy & 1) != 0;
-      const int lx = hx >> 1, ly = hy >> 1;  // floor(h / 2)
-      if (!ox && !oy) {
-        emit(lx, ly, lx, ly, dx, dy);
-      } else if (ox && !oy) {
-        emit(lx, ly, lx + 1, ly, dx, dy);
-        emit(lx + 1, ly, lx, ly, dx, dy);
-      } else if (!ox && oy) {
-        emit(lx, ly, lx, ly + 1, dx, dy);
-        emit(lx, ly + 1, lx, ly, dx, dy);
-      } else {
-        emit(lx, ly, lx + 1, ly + 1, dx, dy);
-        emit(lx + 1, ly + 1, lx, ly, dx, dy);
-        emit(lx + 1, ly, lx, ly + 1, dx, dy);
-        emit(lx, ly + 1, lx + 1, ly, dx, dy);
-      }
-    }
   }
 }
 

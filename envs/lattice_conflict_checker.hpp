@@ -40,6 +40,7 @@ class LatticeConflictChecker : public ConflictChecker {
                          std::vector<Place>& out) const override;
   void conflictingMotions(AgentId self, const Place& motion, AgentId other,
                           std::vector<Place>& out) const override;
+  std::uint32_t robotType(AgentId a) const override { return std::uint32_t(type_of_[a]); }
 
   /// Number of lattice offsets (of a vertex, relative to a vertex) at which agents a and b
   /// conflict; 1 means "only the same vertex".

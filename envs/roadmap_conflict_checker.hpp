@@ -40,6 +40,7 @@ class RoadmapConflictChecker : public ConflictChecker {
                          std::vector<Place>& out) const override;
   void conflictingMotions(AgentId self, const Place& motion, AgentId other,
                           std::vector<Place>& out) const override;
+  std::uint32_t robotType(AgentId a) const override { return std::uint32_t(type_of_[a]); }
 
   /// Number of robot types.
   int numTypes() const noexcept { return int(types_.size()); }

@@ -2,6 +2,7 @@
 /// \file
 /// The conflict model as seen by solvers.
 
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -41,6 +42,11 @@ class ConflictChecker {
   /// `self` performing motion `motion` over the same unit interval. Appends to `out`.
   virtual void conflictingMotions(AgentId self, const Place& motion, AgentId other,
                                   std::vector<Place>& out) const = 0;
+
+  /// Agents with the same robot type share their roadmap and geometry: every query above
+  /// answers the same when one of them replaces another as `self` or as `other`. Solvers use
+  /// this to share work between agents. By default every agent is a type of its own.
+  virtual std::uint32_t robotType(AgentId a) const { return a; }
 };
 
 }  // namespace mrmp

@@ -6,6 +6,7 @@
 
 #include "mrmp/constraint.hpp"
 #include "solvers/solver_common.hpp"
+#include "solvers/team_view.hpp"
 
 namespace mrmp {
 
@@ -63,18 +64,21 @@ SolveResult CbsSolver::solve(const SolveInput& input) {
   std::vector<Node> nodes;
   std::vector<Path> pool;  // pool[0..n) are the root paths
   ConstraintTable table;
-  ConflictAvoidanceTable cat;
+  // The paths of the node being expanded, for the low level's tie-breaking.
+  TeamView view(input.conflicts, inst, params_.avoidance_table);
+  const bool use_view = params_.avoidance_table && n > 1;
   std::vector<Conflict> found;
 
-  // Root: every agent on its own shortest path.
+  // Root: every agent on its own shortest path, ties broken away from the agents before it.
   for (AgentId a = 0; a < n; ++a) {
     table.reset(inst.agents[a].goal);
-    LowLevelResult r = session.plan(a, table);
+    LowLevelResult r = session.plan(a, table, use_view ? view.avoidance(a) : nullptr);
     if (r.status != LowLevelStatus::Found) {
       const StopReason why = input.termination.check();
       return session.finish(why != StopReason::None ? statusFor(why) : SolveStatus::Infeasible);
     }
     pool.push_back(std::move(r.path));
+    if (use_view) view.set(a, a, pool.back());
   }
   long long root_cost = 0;
   for (const Path& p : pool) root_cost += arrivalTime(p);
@@ -129,6 +133,7 @@ SolveResult CbsSolver::solve(const SolveInput& input) {
     collect(id);
     for (AgentId a = 0; a < n; ++a) {
       if (current_of[a] != path_of[a]) solution[a] = pool[current_of[a] = path_of[a]];
+      if (use_view) view.set(a, path_of[a], solution[a]);
     }
     // The earliest conflict of the solution is the earliest of its pairs' earliest conflicts.
     std::vector<Conflict> node_conflicts = std::move(nodes[id].conflicts);
@@ -150,11 +155,9 @@ SolveResult CbsSolver::solve(const SolveInput& input) {
       for (std::uint32_t i = id; i != 0; i = nodes[i].parent) {
         if (nodes[i].constraint.agent == a) table.add(nodes[i].constraint, inst.roadmap(a));
       }
-      cat.clear();
-      for (AgentId b = 0; b < n && params_.avoidance_table; ++b) {
-        if (b != a) cat.addPath(inst.roadmap(b), solution[b]);
-      }
-      LowLevelResult r = session.plan(a, table, params_.avoidance_table ? &cat : nullptr);
+      if (use_view) view.suspend(a);
+      LowLevelResult r = session.plan(a, table, use_view ? view.avoidance(a) : nullptr);
+      if (use_view) view.resume(a);
       if (r.status == LowLevelStatus::Stopped) {
         return session.finish(statusFor(input.termination.check()));
       }

@@ -5,6 +5,7 @@
 
 #include "solvers/reservation.hpp"
 #include "solvers/solver_common.hpp"
+#include "solvers/team_view.hpp"
 
 namespace mrmp::detail {
 namespace {
@@ -52,9 +53,9 @@ class Search {
   Search(const SolveInput& input, PriorityOrder order, const LowLevelParams& ll, bool cat)
       : input_(input),
         order_(order),
-        use_cat_(cat),
         session_(input, ll),
-        n_(AgentId(input.instance.size())) {}
+        n_(AgentId(input.instance.size())),
+        view_(input.conflicts, input.instance, cat) {}
 
   SolveResult run();
 
@@ -65,19 +66,16 @@ class Search {
   // Builds the child of `parent` adding high before low; false when pruned.
   bool expandChild(std::uint32_t parent, const std::vector<std::uint32_t>& parent_paths,
                    AgentId high, AgentId low, Node& child, StopReason& stop);
-  bool replan(AgentId a, const Priorities& pr, const std::vector<std::uint32_t>& path_of,
-              std::uint32_t& path_index, StopReason& stop);
+  bool replan(AgentId a, const Priorities& pr, std::uint32_t& path_index, StopReason& stop);
 
   const SolveInput& input_;
   PriorityOrder order_;
-  bool use_cat_;
   SolveSession session_;
   AgentId n_;
   std::vector<Node> nodes_;
   std::vector<Path> pool_;
   ConstraintTable table_;
-  ConflictAvoidanceTable cat_;
-  std::vector<Reservation> reservations_;
+  TeamView view_;  // the paths of the node (or child) being worked on
   std::vector<char> mark_;
 };
 
@@ -101,23 +99,17 @@ Priorities Search::prioritiesOf(std::uint32_t i) const {
   return pr;
 }
 
-bool Search::replan(AgentId a, const Priorities& pr, const std::vector<std::uint32_t>& path_of,
-                    std::uint32_t& path_index, StopReason& stop) {
+bool Search::replan(AgentId a, const Priorities& pr, std::uint32_t& path_index, StopReason& stop) {
   const Instance& inst = input_.instance;
   table_.reset(inst.agents[a].goal);
   Priorities::reach(pr.above, a, mark_);
   for (AgentId b = 0; b < n_; ++b) {
-    if (!mark_[b]) continue;
-    reservations_.clear();
-    reservationsFor(input_.conflicts, a, b, inst.roadmap(b), pool_[path_of[b]], reservations_);
-    addReservations(reservations_, table_);
+    if (mark_[b]) addReservations(view_.reservations(a, b), table_);
   }
-  // Agents that are not above `a` are soft obstacles: ties go to paths that avoid them.
-  cat_.clear();
-  for (AgentId b = 0; b < n_ && use_cat_; ++b) {
-    if (b != a && !mark_[b]) cat_.addPath(inst.roadmap(b), pool_[path_of[b]]);
-  }
-  LowLevelResult r = session_.plan(a, table_, use_cat_ ? &cat_ : nullptr);
+  // The other agents are soft obstacles: ties go to paths that avoid them (entries of agents
+  // above `a` are forbidden anyway).
+  view_.suspend(a);
+  LowLevelResult r = session_.plan(a, table_, view_.avoidance(a));
   if (r.status == LowLevelStatus::Stopped) {
     stop = input_.termination.check();
     if (stop == StopReason::None) stop = StopReason::Deadline;
@@ -126,6 +118,7 @@ bool Search::replan(AgentId a, const Priorities& pr, const std::vector<std::uint
   if (r.status != LowLevelStatus::Found) return false;
   pool_.push_back(std::move(r.path));
   path_index = std::uint32_t(pool_.size() - 1);
+  view_.set(a, path_index, pool_.back());
   return true;
 }
 
@@ -158,6 +151,7 @@ bool Search::expandChild(std::uint32_t parent, const std::vector<std::uint32_t>&
   }
 
   std::vector<std::uint32_t> path_of = parent_paths;
+  for (AgentId a = 0; a < n_; ++a) view_.set(a, path_of[a], pool_[path_of[a]]);
   child = Node{parent, high, low, {}, 0};
   std::vector<char> above(n_);
   for (AgentId a : order) {
@@ -177,7 +171,7 @@ bool Search::expandChild(std::uint32_t parent, const std::vector<std::uint32_t>&
     }
     if (!needs) continue;
     std::uint32_t index = 0;
-    if (!replan(a, pr, path_of, index, stop)) return false;
+    if (!replan(a, pr, index, stop)) return false;
     path_of[a] = index;
     child.replanned.emplace_back(a, index);
   }
@@ -193,14 +187,16 @@ SolveResult Search::run() {
   mark_.assign(n_, 0);
   Node root{kNoParent, 0, 0, {}, 0};
   for (AgentId a = 0; a < n_; ++a) {
+    // Each agent on its own shortest path, ties broken away from the agents before it.
     table_.reset(inst.agents[a].goal);
-    LowLevelResult r = session_.plan(a, table_);
+    LowLevelResult r = session_.plan(a, table_, view_.avoidance(a));
     if (r.status != LowLevelStatus::Found) {
       const StopReason why = input_.termination.check();
       return session_.finish(why != StopReason::None ? statusFor(why) : SolveStatus::Infeasible);
     }
     root.cost += arrivalTime(r.path);
     pool_.push_back(std::move(r.path));
+    view_.set(a, a, pool_.back());
     root.replanned.emplace_back(a, std::uint32_t(pool_.size() - 1));
   }
   nodes_.push_back(std::move(root));

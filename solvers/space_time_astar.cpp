@@ -86,7 +86,7 @@ LowLevelResult SpaceTimeAStar::search(const Roadmap& roadmap, VertexId start,
     const Timestep t = node.time;
     const std::uint32_t c = node.conflicts;
     if (!table.waitForbidden(v, t) && !table.vertexForbidden(v, t + 1)) {
-      push(v, t + 1, top.node, avoid ? c + avoid->atVertex(v, t + 1) : 0);
+      push(v, t + 1, top.node, avoid ? c + avoid->atVertex(v, t + 1) + avoid->onWait(v, t) : 0);
     }
     for (EdgeId e = roadmap.edgesBegin(v); e < roadmap.edgesEnd(v); ++e) {
       const VertexId u = roadmap.target(e);
@@ -95,8 +95,7 @@ LowLevelResult SpaceTimeAStar::search(const Roadmap& roadmap, VertexId start,
           table.vertexForbidden(u, arrive)) {
         continue;
       }
-      push(u, arrive, top.node,
-           avoid ? c + avoid->atVertex(u, arrive) + avoid->onEdge(roadmap, v, u, t) : 0);
+      push(u, arrive, top.node, avoid ? c + avoid->atVertex(u, arrive) + avoid->onEdge(e, t) : 0);
     }
   }
   return result;

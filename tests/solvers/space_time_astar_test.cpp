@@ -128,7 +128,7 @@ TEST(SpaceTimeAStar, TiesGoToFewerConflictsWithOtherAgents) {
   ConstraintTable table(5);
   for (VertexId blocker : {1u, 4u}) {
     ConflictAvoidanceTable cat;
-    cat.addPath(r, {{blocker, 0}});  // resting at `blocker` all along
+    cat.add({Reservation{Reservation::Kind::Vertex, true, blocker, 0}});  // occupied all along
     const auto res = astar.search(r, 0, h, table, Termination{}, &cat);
     ASSERT_EQ(res.status, LowLevelStatus::Found);
     EXPECT_EQ(arrivalTime(res.path), 3);
