@@ -67,8 +67,20 @@ int main(int argc, char** argv) {
   fs::path movingai = repo.parent_path() / "shared" / "benchmarks" / "movingai";
   double limit = 60;
   std::string filter, csv;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string k = argv[i], v = argv[i + 1];
+  const char* help =
+      "usage: study_sample [--reference DIR] [--movingai DIR] [--time-limit S] [--filter TEXT] "
+      "[--csv OUT.csv]\n";
+  for (int i = 1; i < argc; i += 2) {
+    const std::string k = argv[i];
+    if (k == "-h" || k == "--help") {
+      std::cout << help;
+      return 0;
+    }
+    if (i + 1 >= argc) {
+      std::cerr << "study_sample: " << k << " needs a value\n" << help;
+      return 2;
+    }
+    const std::string v = argv[i + 1];
     if (k == "--reference")
       reference = v;
     else if (k == "--movingai")
@@ -80,7 +92,7 @@ int main(int argc, char** argv) {
     else if (k == "--csv")
       csv = v;
     else {
-      std::cerr << "study_sample: unknown option " << k << "\n";
+      std::cerr << "study_sample: unknown option " << k << "\n" << help;
       return 2;
     }
   }

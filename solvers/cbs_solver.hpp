@@ -15,8 +15,10 @@
 /// Tie-breaking, as in Sharon et al.: between constraint-tree nodes of equal cost, fewer
 /// conflicting pairs of agents first, then the most recently generated node; in the low level,
 /// between paths of equal cost, fewer conflicts with the other agents' current paths (a conflict
-/// avoidance table). Both only order equally good choices, so they never change the cost; each
-/// can be switched off ("hl_conflict_ties", "ll_cat").
+/// avoidance table counting conflicts of the conflict model, so at r >= 2 also neighbouring
+/// places; the root's paths avoid the agents planned before them). Both only order equally good
+/// choices, so they never change the cost; each can be switched off ("hl_conflict_ties",
+/// "ll_cat").
 ///
 /// Guarantees: optimal (minimum sum of costs) under the conflict model, and complete for
 /// solvable instances given enough time (with "ll_max_expansions" = 0).

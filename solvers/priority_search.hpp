@@ -19,7 +19,8 @@ enum class PriorityOrder : std::uint8_t {
 /// path now conflicts with an agent above it, each avoiding the paths of all agents above it
 /// (PBS's plan update). Children with a priority cycle or a failed replan are pruned.
 /// With `avoidance_table`, the low level breaks ties between equally short paths by fewer
-/// conflicts with the agents that are not above it (a conflict avoidance table).
+/// conflicts with the agents that are not above it (a conflict avoidance table of the conflict
+/// model), the root's paths included (each avoids the agents planned before it).
 SolveResult prioritySearch(const SolveInput& input, PriorityOrder order,
                            const LowLevelParams& low_level, bool avoidance_table);
 
