@@ -9,3 +9,13 @@ foreach(example prm_team resolution_study custom_solver)
     set_tests_properties(example.${example} PROPERTIES TIMEOUT 300)
   endif()
 endforeach()
+
+# The bundled problem files, solved and validated through the CLI.
+if(MRMP_BUILD_TESTS)
+  foreach(problem warehouse warehouse-mixed-6 open-lattice)
+    add_test(NAME example.problem.${problem}
+             COMMAND mrmp_cli solve --problem ${CMAKE_CURRENT_SOURCE_DIR}/problems/${problem}.yaml
+                     -s cbs -t 120)
+    set_tests_properties(example.problem.${problem} PROPERTIES TIMEOUT 300)
+  endforeach()
+endif()
