@@ -1,5 +1,6 @@
 // Google Benchmark micro-benchmarks of the hot pieces: roadmap building, the low-level search,
-// conflict detection. Maps are generated, so the benchmarks run anywhere.
+// conflict detection, the low level's view of the other agents. Maps are generated, so the
+// benchmarks run anywhere.
 
 #include <benchmark/benchmark.h>
 
@@ -7,6 +8,7 @@
 #include "envs/map_generator.hpp"
 #include "solvers/solver_registry.hpp"
 #include "solvers/space_time_astar.hpp"
+#include "solvers/team_view.hpp"
 
 namespace {
 
@@ -79,6 +81,71 @@ BENCHMARK(BM_FirstConflict)
     ->Args({4, 32})
     ->Args({4, 64})
     ->Unit(benchmark::kMicrosecond);
+
+// Independent shortest paths of a generated team, and a second path per agent (with a wait).
+struct Team {
+  mrmp::GridProblem problem;
+  mrmp::Solution paths, alternatives;
+};
+
+Team makeTeam(int resolution, int n) {
+  const mrmp::GridMap map = randomMap(32, 10);
+  mrmp::GridSettings settings;
+  settings.resolution = resolution;
+  auto setting = std::make_shared<const mrmp::GridSetting>(map, settings);
+  Team team{mrmp::makeGridProblem(setting, mrmp::generateScenario(map, "m.map", n, 3), n), {}, {}};
+  mrmp::SpaceTimeAStar astar;
+  mrmp::ConstraintTable table;
+  for (const auto& a : team.problem.instance.agents) {
+    const mrmp::DistanceTable h(*a.roadmap, a.goal);
+    table.reset(a.goal);
+    team.paths.push_back(astar.search(*a.roadmap, a.start, h, table, {}).path);
+    table.forbidVertex(team.paths.back()[1].vertex, 1);
+    team.alternatives.push_back(astar.search(*a.roadmap, a.start, h, table, {}).path);
+  }
+  return team;
+}
+
+// What the low level needs before each replan of agent a: the avoidance table of the others.
+// Incremental: the team view replaces the path of the agent that changed.
+void BM_AvoidanceIncremental(benchmark::State& state) {
+  const int n = int(state.range(1));
+  const Team team = makeTeam(int(state.range(0)), n);
+  mrmp::TeamView view(*team.problem.conflicts, team.problem.instance, true);
+  for (int a = 0; a < n; ++a) view.set(mrmp::AgentId(a), std::uint32_t(a), team.paths[a]);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const auto a = mrmp::AgentId(i % n);
+    const bool alt = (i / n) % 2 == 0;
+    view.set(a, std::uint32_t(alt ? n + a : a), alt ? team.alternatives[a] : team.paths[a]);
+    benchmark::DoNotOptimize(view.avoidance(a)->atVertex(team.paths[a].back().vertex, 1));
+    ++i;
+  }
+}
+BENCHMARK(BM_AvoidanceIncremental)->Args({1, 32})->Args({4, 32})->Unit(benchmark::kMicrosecond);
+
+// From scratch: every other agent's reservations recomputed into a fresh table.
+void BM_AvoidanceRebuild(benchmark::State& state) {
+  const int n = int(state.range(1));
+  const Team team = makeTeam(int(state.range(0)), n);
+  const mrmp::Instance& inst = team.problem.instance;
+  mrmp::ConflictAvoidanceTable cat;
+  std::vector<mrmp::Reservation> r;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const auto a = mrmp::AgentId(i % n);
+    cat.clear();
+    for (mrmp::AgentId b = 0; b < mrmp::AgentId(n); ++b) {
+      if (b == a) continue;
+      r.clear();
+      mrmp::reservationsFor(*team.problem.conflicts, a, b, inst.roadmap(b), team.paths[b], r);
+      cat.add(r);
+    }
+    benchmark::DoNotOptimize(cat.atVertex(team.paths[a].back().vertex, 1));
+    ++i;
+  }
+}
+BENCHMARK(BM_AvoidanceRebuild)->Args({1, 32})->Args({4, 32})->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
