@@ -90,5 +90,54 @@ TEST(StudySample, CbsCostsEqualTheStudysAndCbswpNeverBeatsThem) {
   EXPECT_GE(checked, 200);
 }
 
+// Instances whose constraint trees blow up when the low level breaks ties by exact occupancy
+// only (at r >= 2 neighbouring robots collide, too) or lets root paths ignore each other:
+// room-32-32-4 r = 2 needed over 28,000 CBS nodes that way, empty-16-16 r = 4 over 36,000
+// CBSw/P nodes. With tie-breaking under the conflict model they take a few hundred at most.
+TEST(StudySample, TieBreakingUnderTheConflictModelKeepsHardTreesSmall) {
+  MRMP_REQUIRE_MOVINGAI(movingai);
+  MRMP_REQUIRE_REFERENCE(reference);
+  struct Case {
+    std::string map;
+    int r, scenario, agents;
+    std::string solver;
+  };
+  const std::vector<Case> cases = {{"room-32-32-4", 2, 19, 4, "cbs"},
+                                   {"empty-16-16", 4, 14, 16, "cbs"},
+                                   {"random-32-32-10", 1, 20, 36, "cbs"},
+                                   {"empty-16-16", 4, 7, 40, "cbswp"},
+                                   {"random-32-32-10", 4, 19, 28, "cbswp"}};
+  std::map<std::tuple<std::string, int, int, int>, double> cbs_cost;
+  for (const Row& r : readSample(reference / "paper-results-sample.csv")) {
+    if (r.algorithm == "CBS") cbs_cost[{r.map, r.r, r.scenario, r.agents}] = r.cost;
+  }
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.map + " r=" + std::to_string(c.r) + " scen " + std::to_string(c.scenario) +
+                 " k=" + std::to_string(c.agents) + " " + c.solver);
+    GridSettings s;
+    s.resolution = c.r;
+    auto setting = std::make_shared<const GridSetting>(
+        loadMovingAiMap((movingai / "maps" / (c.map + ".map")).string()), s);
+    const Scenario scen = loadMovingAiScenario(
+        (movingai / "scen-random" / (c.map + "-random-" + std::to_string(c.scenario) + ".scen"))
+            .string());
+    const GridProblem p = makeGridProblem(setting, scen, c.agents);
+    Termination term = Termination::after(120);
+    term.setNodeLimit(2000);
+    const SolveResult res =
+        makeSolver(c.solver)->solve(SolveInput{p.instance, *p.conflicts, term, nullptr});
+    ASSERT_TRUE(res.solved()) << toString(res.status) << " after " << res.stats.hl_expanded;
+    const ValidationResult v = validateSolution(p.instance, res.solution, *p.geometry);
+    EXPECT_TRUE(v.valid) << v.violation;
+    const double soc = double(sumOfCosts(res.solution)) / c.r;
+    const auto key = std::make_tuple(c.map, c.r, c.scenario, c.agents);
+    if (c.solver == "cbs") {
+      EXPECT_DOUBLE_EQ(soc, cbs_cost.at(key));
+    } else if (cbs_cost.count(key)) {
+      EXPECT_GE(soc, cbs_cost.at(key));
+    }
+  }
+}
+
 }  // namespace
 }  // namespace mrmp
