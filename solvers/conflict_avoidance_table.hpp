@@ -2,12 +2,11 @@
 /// \file
 /// Soft information for the low-level search's tie-breaking: where the other agents are.
 
+#include <array>
 #include <cstdint>
-#include <utility>
 #include <vector>
 
 #include "mrmp/path.hpp"
-#include "solvers/detail/flat_hash.hpp"
 #include "solvers/reservation.hpp"
 
 namespace mrmp {
@@ -22,6 +21,10 @@ namespace mrmp {
 /// goals count from their arrival on. Entries can be removed again, so a table can follow a
 /// changing set of paths (TeamView). The table only breaks ties between equally short paths,
 /// so it never changes a solver's costs.
+///
+/// Layout: per vertex, edge and wait id a short list of (time, count) entries, reached through
+/// a dense array of list heads (grown to the largest id seen), so the entries of one path's
+/// neighbouring places sit close together in memory.
 class ConflictAvoidanceTable {
  public:
   /// Empties the table.
@@ -32,38 +35,45 @@ class ConflictAvoidanceTable {
   void remove(const std::vector<Reservation>& reservations);
 
   /// Number of entries for being at vertex v at time t.
-  std::uint32_t atVertex(VertexId v, Timestep t) const noexcept {
-    return count(key(kVertex, v), t);
-  }
+  std::uint32_t atVertex(VertexId v, Timestep t) const noexcept { return count(kVertex, v, t); }
   /// Number of entries for starting edge e at time t.
-  std::uint32_t onEdge(EdgeId e, Timestep t) const noexcept { return count(key(kEdge, e), t); }
+  std::uint32_t onEdge(EdgeId e, Timestep t) const noexcept { return count(kEdge, e, t); }
   /// Number of entries for waiting at v over [t, t+1].
-  std::uint32_t onWait(VertexId v, Timestep t) const noexcept { return count(key(kWait, v), t); }
+  std::uint32_t onWait(VertexId v, Timestep t) const noexcept { return count(kWait, v, t); }
 
-  /// A time from which on every query answers the same at every time (-1 when empty).
-  Timestep lastTime() const noexcept { return last_time_; }
+  /// The latest time of an entry (timed, or the start of a permanent one), -1 when empty: after
+  /// it every query answers the same at every time.
+  Timestep lastTime() const noexcept { return Timestep(per_time_.size()) - 1; }
   /// Whether the table has no entries.
-  bool empty() const noexcept { return live_ == 0 && permanent_live_ == 0; }
+  bool empty() const noexcept { return live_ == 0; }
 
  private:
-  enum : std::uint32_t { kVertex = 0, kEdge = 1, kWait = 2 };
-  static std::uint32_t key(std::uint32_t kind, std::uint32_t id) noexcept {
-    return (kind << 30) | id;
-  }
-  static std::uint32_t keyOf(const Reservation& r) noexcept;
-  static std::uint64_t timedKey(std::uint32_t k, Timestep t) noexcept {
-    return (std::uint64_t(k) << 32) | std::uint32_t(t);
-  }
-  std::uint32_t count(std::uint32_t k, Timestep t) const noexcept;
-  void update(const std::vector<Reservation>& reservations, int delta);
-  void compact();
+  enum : int { kVertex = 0, kEdge = 1, kWait = 2 };
+  static constexpr std::uint32_t kEnd = std::uint32_t(-1);
+  struct Entry {
+    Timestep t;  // the time, or for a permanent entry the first time
+    std::uint32_t count;
+    std::uint32_t next;  // next entry of the same id, or kEnd
+    bool permanent;
+  };
 
-  detail::FlatMap64 timed_;      // timed key -> count (zero counts linger until compact())
-  std::size_t live_ = 0;         // timed keys with a non-zero count
-  detail::FlatMap64 permanent_;  // key -> index into lists_
-  std::vector<std::vector<std::pair<Timestep, std::uint32_t>>> lists_;  // (from, count)
-  std::size_t permanent_live_ = 0;
-  Timestep last_time_ = -1;
+  std::uint32_t count(int kind, std::uint32_t id, Timestep t) const noexcept {
+    const auto& heads = heads_[kind];
+    if (id >= heads.size()) return 0;
+    std::uint32_t n = 0;
+    for (std::uint32_t i = heads[id]; i != kEnd; i = pool_[i].next) {
+      const Entry& e = pool_[i];
+      if (e.permanent ? t >= e.t : t == e.t) n += e.count;
+    }
+    return n;
+  }
+  void update(const std::vector<Reservation>& reservations, int delta);
+
+  std::array<std::vector<std::uint32_t>, 3> heads_;  // per kind: id -> first entry
+  std::vector<Entry> pool_;
+  std::uint32_t free_ = kEnd;  // unused pool entries, linked through `next`
+  std::size_t live_ = 0;
+  std::vector<std::uint32_t> per_time_;  // live entries per time; its size is lastTime() + 1
 };
 
 }  // namespace mrmp
