@@ -6,6 +6,7 @@ namespace mrmp {
 
 void ConflictAvoidanceTable::clear() {
   for (auto& heads : heads_) std::fill(heads.begin(), heads.end(), kEnd);
+  for (auto& heads : permanent_heads_) std::fill(heads.begin(), heads.end(), kEnd);
   pool_.clear();
   free_ = kEnd;
   live_ = 0;
@@ -13,57 +14,59 @@ void ConflictAvoidanceTable::clear() {
 }
 
 void ConflictAvoidanceTable::add(const std::vector<Reservation>& reservations) {
-  update(reservations, +1);
+  for (const Reservation& r : reservations) update(r, +1);
 }
 
 void ConflictAvoidanceTable::remove(const std::vector<Reservation>& reservations) {
-  update(reservations, -1);
+  // Latest first: a path's entries are then found at or near the heads of their lists.
+  for (auto it = reservations.rbegin(); it != reservations.rend(); ++it) update(*it, -1);
 }
 
-void ConflictAvoidanceTable::update(const std::vector<Reservation>& reservations, int delta) {
-  for (const Reservation& r : reservations) {
-    if (!r.permanent && r.t < 0) continue;  // before the start: never queried
-    const Timestep t = std::max<Timestep>(r.t, 0);
-    const int kind = r.kind == Reservation::Kind::Vertex ? kVertex
-                     : r.kind == Reservation::Kind::Edge ? kEdge
-                                                         : kWait;
-    auto& heads = heads_[kind];
-    if (r.id >= heads.size()) {
-      if (delta < 0) continue;
-      heads.resize(std::max<std::size_t>(r.id + 1, heads.size() * 3 / 2), kEnd);
-    }
-    std::uint32_t* link = &heads[r.id];
-    while (*link != kEnd && !(pool_[*link].t == t && pool_[*link].permanent == r.permanent)) {
-      link = &pool_[*link].next;
-    }
-    if (delta > 0) {
-      if (*link != kEnd) {
-        ++pool_[*link].count;
+void ConflictAvoidanceTable::update(const Reservation& r, int delta) {
+  if (!r.permanent && r.t < 0) return;  // before the start: never queried
+  const Timestep t = std::max<Timestep>(r.t, 0);
+  const int kind = r.kind == Reservation::Kind::Vertex ? kVertex
+                   : r.kind == Reservation::Kind::Edge ? kEdge
+                                                       : kWait;
+  auto& heads = r.permanent ? permanent_heads_[kind] : heads_[kind];
+  if (r.id >= heads.size()) {
+    if (delta < 0) return;
+    heads.resize(std::max<std::size_t>(r.id + 1, heads.size() * 3 / 2), kEnd);
+  }
+  // Timed lists are sorted by decreasing time; permanent ones are short and unsorted. `prev`
+  // is the entry before the place of time t (kEnd: the head), `cur` the entry there.
+  std::uint32_t prev = kEnd, cur = heads[r.id];
+  while (cur != kEnd && (r.permanent ? pool_[cur].t != t : pool_[cur].t > t)) {
+    prev = cur;
+    cur = pool_[cur].next;
+  }
+  const bool found = cur != kEnd && pool_[cur].t == t;
+  if (delta > 0) {
+    if (found) {
+      ++pool_[cur].count;
+    } else {
+      std::uint32_t i = free_;
+      if (i != kEnd) {
+        free_ = pool_[i].next;
+        pool_[i] = Entry{t, 1, cur};
       } else {
-        std::uint32_t i = free_;
-        if (i != kEnd) {
-          free_ = pool_[i].next;
-          pool_[i] = Entry{t, 1, heads[r.id], r.permanent};
-        } else {
-          i = std::uint32_t(pool_.size());
-          pool_.push_back(Entry{t, 1, heads[r.id], r.permanent});
-        }
-        heads[r.id] = i;
+        i = std::uint32_t(pool_.size());
+        pool_.push_back(Entry{t, 1, cur});
       }
-      if (std::size_t(t) >= per_time_.size()) per_time_.resize(std::size_t(t) + 1, 0);
-      ++per_time_[t];
-      ++live_;
-    } else if (*link != kEnd) {
-      const std::uint32_t i = *link;
-      if (--pool_[i].count == 0) {
-        *link = pool_[i].next;
-        pool_[i].next = free_;
-        free_ = i;
-      }
-      --per_time_[t];
-      --live_;
-      while (!per_time_.empty() && per_time_.back() == 0) per_time_.pop_back();
+      (prev == kEnd ? heads[r.id] : pool_[prev].next) = i;
     }
+    if (std::size_t(t) >= per_time_.size()) per_time_.resize(std::size_t(t) + 1, 0);
+    ++per_time_[t];
+    ++live_;
+  } else if (found) {
+    if (--pool_[cur].count == 0) {
+      (prev == kEnd ? heads[r.id] : pool_[prev].next) = pool_[cur].next;
+      pool_[cur].next = free_;
+      free_ = cur;
+    }
+    --per_time_[t];
+    --live_;
+    while (!per_time_.empty() && per_time_.back() == 0) per_time_.pop_back();
   }
 }
 

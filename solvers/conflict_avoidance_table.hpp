@@ -22,9 +22,10 @@ namespace mrmp {
 /// changing set of paths (TeamView). The table only breaks ties between equally short paths,
 /// so it never changes a solver's costs.
 ///
-/// Layout: per vertex, edge and wait id a short list of (time, count) entries, reached through
-/// a dense array of list heads (grown to the largest id seen), so the entries of one path's
-/// neighbouring places sit close together in memory.
+/// Layout: per vertex, edge and wait id a list of (time, count) entries, latest first, and a list
+/// of permanent entries, reached through dense arrays of list heads (grown to the largest id
+/// seen), so the entries of one path's neighbouring places sit close together in memory. Adding
+/// a path (times increasing) and removing it (walked backwards) touch list heads.
 class ConflictAvoidanceTable {
  public:
   /// Empties the table.
@@ -53,23 +54,30 @@ class ConflictAvoidanceTable {
   struct Entry {
     Timestep t;  // the time, or for a permanent entry the first time
     std::uint32_t count;
-    std::uint32_t next;  // next entry of the same id, or kEnd
-    bool permanent;
+    std::uint32_t next;  // next entry of the same list, or kEnd
   };
 
   std::uint32_t count(int kind, std::uint32_t id, Timestep t) const noexcept {
-    const auto& heads = heads_[kind];
-    if (id >= heads.size()) return 0;
     std::uint32_t n = 0;
-    for (std::uint32_t i = heads[id]; i != kEnd; i = pool_[i].next) {
-      const Entry& e = pool_[i];
-      if (e.permanent ? t >= e.t : t == e.t) n += e.count;
+    if (const auto& heads = heads_[kind]; id < heads.size()) {
+      for (std::uint32_t i = heads[id]; i != kEnd && pool_[i].t >= t; i = pool_[i].next) {
+        if (pool_[i].t == t) {
+          n += pool_[i].count;
+          break;
+        }
+      }
+    }
+    if (const auto& heads = permanent_heads_[kind]; id < heads.size()) {
+      for (std::uint32_t i = heads[id]; i != kEnd; i = pool_[i].next) {
+        if (t >= pool_[i].t) n += pool_[i].count;
+      }
     }
     return n;
   }
-  void update(const std::vector<Reservation>& reservations, int delta);
+  void update(const Reservation& r, int delta);
 
-  std::array<std::vector<std::uint32_t>, 3> heads_;  // per kind: id -> first entry
+  std::array<std::vector<std::uint32_t>, 3> heads_;            // per kind: id -> latest entry
+  std::array<std::vector<std::uint32_t>, 3> permanent_heads_;  // per kind: id -> first entry
   std::vector<Entry> pool_;
   std::uint32_t free_ = kEnd;  // unused pool entries, linked through `next`
   std::size_t live_ = 0;
