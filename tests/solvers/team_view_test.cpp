@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+#include <random>
+
 #include "envs/grid_problem.hpp"
 
 namespace mrmp {
@@ -60,6 +63,56 @@ TEST(ConflictAvoidanceTable, ManyAddsAndRemovesLeaveExactCounts) {
   EXPECT_EQ(cat.onEdge(2, 3), 1u);
   EXPECT_EQ(cat.onEdge(2, 1000), 1u);
   EXPECT_FALSE(cat.empty());
+}
+
+TEST(ConflictAvoidanceTable, AgreesWithAReferenceModelUnderRandomAddsAndRemoves) {
+  // Batches of random entries (any order of times, repeated keys, permanent ones) added and
+  // later removed in random order; every query is compared with a plain map of counts.
+  std::mt19937 rng(7);
+  ConflictAvoidanceTable cat;
+  std::map<std::tuple<int, std::uint32_t, Timestep, bool>, int> model;
+  std::vector<std::vector<Reservation>> batches;
+  auto apply = [&](const std::vector<Reservation>& rs, int delta) {
+    for (const Reservation& r : rs) model[{int(r.kind), r.id, r.t, r.permanent}] += delta;
+  };
+  auto expected = [&](int kind, std::uint32_t id, Timestep t) {
+    int n = 0;
+    for (const auto& [k, c] : model) {
+      const auto& [kk, kid, kt, perm] = k;
+      if (kk == kind && kid == id && (perm ? t >= kt : t == kt)) n += c;
+    }
+    return std::uint32_t(n);
+  };
+  for (int step = 0; step < 300; ++step) {
+    if (batches.empty() || rng() % 3 != 0) {
+      std::vector<Reservation> b;
+      for (int i = 0; i < 20; ++i) {
+        b.push_back({Reservation::Kind(rng() % 3), rng() % 12 == 0, std::uint32_t(rng() % 6),
+                     Timestep(rng() % 15)});
+      }
+      cat.add(b);
+      apply(b, +1);
+      batches.push_back(std::move(b));
+    } else {
+      const std::size_t i = rng() % batches.size();
+      cat.remove(batches[i]);
+      apply(batches[i], -1);
+      batches.erase(batches.begin() + std::ptrdiff_t(i));
+    }
+    for (std::uint32_t id = 0; id < 6; ++id) {
+      for (Timestep t = 0; t < 17; ++t) {
+        ASSERT_EQ(cat.atVertex(id, t), expected(0, id, t)) << "step " << step;
+        ASSERT_EQ(cat.onEdge(id, t), expected(1, id, t)) << "step " << step;
+        ASSERT_EQ(cat.onWait(id, t), expected(2, id, t)) << "step " << step;
+      }
+    }
+    EXPECT_EQ(cat.empty(), batches.empty());
+    Timestep last = -1;
+    for (const auto& [k, c] : model) {
+      if (c > 0) last = std::max(last, std::get<2>(k));
+    }
+    EXPECT_EQ(cat.lastTime(), last) << "step " << step;
+  }
 }
 
 GridProblem openProblem(int resolution, int agents) {
