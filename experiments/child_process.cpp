@@ -77,8 +77,7 @@ double ChildProcess::elapsed() const {
   return std::chrono::duration<double>(Clock::now() - start_).count();
 }
 
-bool ChildProcess::pump() {
-  if (reaped_) return true;
+void ChildProcess::drain() {
   char buf[4096];
   while (fd_ >= 0) {
     const ssize_t n = ::read(fd_, buf, sizeof buf);
@@ -93,12 +92,20 @@ bool ChildProcess::pump() {
       break;  // EAGAIN: nothing more for now
     }
   }
+}
+
+bool ChildProcess::pump() {
+  if (reaped_) return true;
+  drain();
   int status = 0;
   rusage usage{};
   // The pipe reaches end of file when the child exits, so once it has, waiting is brief.
   const pid_t done = ::wait4(pid_, &status, fd_ < 0 ? 0 : WNOHANG, &usage);
   if (done != pid_) return false;
   reaped_ = true;
+  // The child may have written its result and exited since the read above: what it wrote is
+  // still in the pipe (its write end is closed now, so this ends at end of file).
+  drain();
   if (fd_ >= 0) {
     ::close(fd_);
     fd_ = -1;

@@ -52,6 +52,8 @@ class ChildProcess {
   const ChildExit& result() const noexcept { return exit_; }
 
  private:
+  // Appends what the pipe holds now to the output; closes it at end of file.
+  void drain();
   pid_t pid_ = -1;
   int fd_ = -1;
   bool reaped_ = false;
