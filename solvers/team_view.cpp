@@ -28,9 +28,12 @@ void TeamView::set(AgentId b, std::uint32_t id, const Path& path) {
     resume(b);
     return;
   }
-  for (View& v : views_) {
+  for (std::uint32_t k = 0; k < views_.size(); ++k) {
+    View& v = views_[k];
     std::vector<Reservation>& r = v.reservations[b];
-    if (avoidance_ && in_table_[b]) v.table.remove(r);
+    // Only the view of b's own type leaves b out while suspended.
+    const bool in_table = path_id_[b] != kNoPath && (k != type_[b] || in_table_[b]);
+    if (avoidance_ && in_table) v.table.remove(r);
     r.clear();
     reservationsFor(conflicts_, v.representative, b, instance_.roadmap(b), path, r);
     if (avoidance_) v.table.add(r);
@@ -41,17 +44,13 @@ void TeamView::set(AgentId b, std::uint32_t id, const Path& path) {
 
 void TeamView::suspend(AgentId b) {
   if (!in_table_[b]) return;
-  if (avoidance_) {
-    for (View& v : views_) v.table.remove(v.reservations[b]);
-  }
+  if (avoidance_) views_[type_[b]].table.remove(views_[type_[b]].reservations[b]);
   in_table_[b] = 0;
 }
 
 void TeamView::resume(AgentId b) {
   if (in_table_[b] || path_id_[b] == kNoPath) return;
-  if (avoidance_) {
-    for (View& v : views_) v.table.add(v.reservations[b]);
-  }
+  if (avoidance_) views_[type_[b]].table.add(views_[type_[b]].reservations[b]);
   in_table_[b] = 1;
 }
 

@@ -30,7 +30,8 @@ class TeamView {
   /// The id of agent b's current path (kNoPath if none).
   std::uint32_t pathId(AgentId b) const noexcept { return path_id_[b]; }
 
-  /// Leaves agent b's current path out of the avoidance tables until resume(b) or set(b, ...).
+  /// Leaves agent b's current path out of the avoidance table of b's own robot type (the one b's
+  /// searches use) until resume(b) or set(b, ...).
   void suspend(AgentId b);
   /// Undoes suspend(b).
   void resume(AgentId b);
@@ -41,7 +42,7 @@ class TeamView {
     return views_[type_[self]].reservations[b];
   }
   /// Avoidance table, for an agent of self's type, of the current paths of every agent but the
-  /// suspended ones; nullptr when the view keeps none.
+  /// suspended ones of that type; nullptr when the view keeps none.
   const ConflictAvoidanceTable* avoidance(AgentId self) const {
     return avoidance_ ? &views_[type_[self]].table : nullptr;
   }
