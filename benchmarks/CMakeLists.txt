@@ -4,7 +4,7 @@
 find_package(benchmark REQUIRED)
 
 add_executable(study_sample study_sample.cpp)
-target_link_libraries(study_sample PRIVATE mrmp::envs mrmp::solvers mrmp::warnings)
+target_link_libraries(study_sample PRIVATE mrmp::envs mrmp::solvers mrmp::experiments mrmp::warnings)
 target_compile_definitions(study_sample PRIVATE MRMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(micro_benchmarks micro.cpp)

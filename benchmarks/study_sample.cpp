@@ -5,10 +5,11 @@
 // Usage: study_sample [--reference DIR] [--movingai DIR] [--time-limit S] [--filter TEXT]
 //                     [--csv OUT.csv]
 // Defaults: ../shared/reference and ../shared/benchmarks/movingai next to the repository,
-// 60 s. `--filter` keeps rows whose "map,resolution,algorithm" contains TEXT (e.g.
-// "room-32-32-4,2,"). Prints the median time ratio (study / ours) per algorithm and overall, the
-// worst instance, instances not solved within the limit, any cost mismatch (CBS must equal the
-// study's optimum; CBSw/P must not be below it), and the peak memory of the process.
+// 60 s. `--filter` keeps rows whose "map,resolution,algorithm" contains TEXT, the algorithm
+// named as in the registry (e.g. "room-32-32-4,2," or ",4,cbswp"). Prints the median time ratio
+// (study / ours) per algorithm and overall, the worst instance, instances not solved within the
+// limit, any cost mismatch (CBS must equal the study's optimum; CBSw/P must not be below it), and
+// the peak memory of the process.
 
 #include <sys/resource.h>
 
@@ -18,9 +19,9 @@
 #include <iomanip>
 #include <iostream>
 #include <map>
-#include <sstream>
 
 #include "envs/grid_problem.hpp"
+#include "experiments/report_data.hpp"
 #include "mrmp/error.hpp"
 #include "mrmp/validate.hpp"
 #include "solvers/solver_registry.hpp"
@@ -35,20 +36,13 @@ struct Row {
   double time = 0, cost = 0;
 };
 
+// The study's rows, read by the report's loader (algorithms as registry names: cbs, cbswp).
 std::vector<Row> readRows(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) throw mrmp::InputError(file.string() + ": cannot open");
-  std::string line;
-  std::getline(in, line);
+  const mrmp::ReportData data = mrmp::loadReportData(file.string());
   std::vector<Row> rows;
-  while (std::getline(in, line)) {
-    std::stringstream ss(line);
-    std::vector<std::string> f;
-    std::string x;
-    while (std::getline(ss, x, ',')) f.push_back(x);
-    if (f.size() < 7) continue;
-    rows.push_back({f[0], f[3], std::stoi(f[1]), std::stoi(f[2]), std::stoi(f[4]), std::stod(f[5]),
-                    std::stod(f[6])});
+  for (const mrmp::ReportRecord& r : data.records) {
+    rows.push_back({r.map, r.solver, r.resolution, std::stoi(r.unit), r.agents, r.time_s,
+                    r.cost.value_or(0.0)});
   }
   return rows;
 }
@@ -100,7 +94,7 @@ int main(int argc, char** argv) {
     const auto rows = readRows(reference / "paper-results-sample.csv");
     std::map<std::tuple<std::string, int, int, int>, double> optimum;
     for (const Row& r : rows) {
-      if (r.algorithm == "CBS") optimum[{r.map, r.r, r.scenario, r.agents}] = r.cost;
+      if (r.algorithm == "cbs") optimum[{r.map, r.r, r.scenario, r.agents}] = r.cost;
     }
     std::ofstream out;
     if (!csv.empty()) {
@@ -130,7 +124,7 @@ int main(int argc, char** argv) {
            (row.map + "-random-" + std::to_string(row.scenario) + ".scen"))
               .string());
       const mrmp::GridProblem p = mrmp::makeGridProblem(setting, scen, row.agents);
-      auto solver = mrmp::makeSolver(row.algorithm == "CBS" ? "cbs" : "cbswp");
+      auto solver = mrmp::makeSolver(row.algorithm);
       const mrmp::Termination term = mrmp::Termination::after(limit);
       const mrmp::SolveResult res = solver->solve({p.instance, *p.conflicts, term, nullptr});
       ++runs;
@@ -145,7 +139,7 @@ int main(int argc, char** argv) {
         if (!v.valid) mismatched.push_back(name + ": INVALID " + v.violation);
         cost = double(mrmp::sumOfCosts(res.solution)) / row.r;
         const auto opt = optimum.find({row.map, row.r, row.scenario, row.agents});
-        if (row.algorithm == "CBS" && cost != row.cost) {
+        if (row.algorithm == "cbs" && cost != row.cost) {
           mismatched.push_back(name + ": cost " + std::to_string(cost) + " vs " +
                                std::to_string(row.cost));
         }
@@ -153,7 +147,7 @@ int main(int argc, char** argv) {
           mismatched.push_back(name + ": cost below the optimum");
         }
         ratio = row.time / std::max(res.stats.runtime_s, 1e-6);
-        ratios[row.algorithm == "CBS" ? "cbs" : "cbswp"].push_back(ratio);
+        ratios[row.algorithm].push_back(ratio);
         all.push_back(ratio);
       }
       if (res.stats.runtime_s > worst_time) {

@@ -3,11 +3,10 @@
 
 #include <gtest/gtest.h>
 
-#include <fstream>
 #include <map>
-#include <sstream>
 
 #include "envs/grid_problem.hpp"
+#include "experiments/report_data.hpp"
 #include "mrmp/validate.hpp"
 #include "solvers/solver_registry.hpp"
 #include "test_support.hpp"
@@ -22,21 +21,33 @@ struct Row {
   double time = 0, cost = 0;
 };
 
+// The study's rows, read by the report's loader (algorithms as registry names: cbs, cbswp).
 std::vector<Row> readSample(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  std::string line;
-  std::getline(in, line);
   std::vector<Row> rows;
-  while (std::getline(in, line)) {
-    std::stringstream ss(line);
-    std::vector<std::string> f;
-    std::string x;
-    while (std::getline(ss, x, ',')) f.push_back(x);
-    if (f.size() < 7) continue;
-    rows.push_back({f[0], std::stoi(f[1]), std::stoi(f[2]), std::stoi(f[4]), f[3], std::stod(f[5]),
-                    std::stod(f[6])});
+  for (const ReportRecord& r : loadReportData(file.string()).records) {
+    rows.push_back({r.map, r.resolution, std::stoi(r.unit), r.agents, r.solver, r.time_s,
+                    r.cost.value_or(0.0)});
   }
   return rows;
+}
+
+// Grid settings by (map, resolution), built once each.
+using Settings = std::map<std::pair<std::string, int>, std::shared_ptr<const GridSetting>>;
+
+// Agents 1..agents of `scenario` on `map` at resolution r, the setting built once per (map, r).
+GridProblem studyProblem(const std::filesystem::path& movingai, const std::string& map, int r,
+                         int scenario, int agents, Settings& settings) {
+  auto& setting = settings[{map, r}];
+  if (!setting) {
+    GridSettings s;
+    s.resolution = r;
+    setting = std::make_shared<const GridSetting>(
+        loadMovingAiMap((movingai / "maps" / (map + ".map")).string()), s);
+  }
+  const Scenario scen = loadMovingAiScenario(
+      (movingai / "scen-random" / (map + "-random-" + std::to_string(scenario) + ".scen"))
+          .string());
+  return makeGridProblem(setting, scen, agents);
 }
 
 TEST(StudySample, CbsCostsEqualTheStudysAndCbswpNeverBeatsThem) {
@@ -47,31 +58,22 @@ TEST(StudySample, CbsCostsEqualTheStudysAndCbswpNeverBeatsThem) {
   // CBS optimum per instance, from the study.
   std::map<std::tuple<std::string, int, int, int>, double> cbs_cost;
   for (const Row& r : rows) {
-    if (r.algorithm == "CBS") cbs_cost[{r.map, r.r, r.scenario, r.agents}] = r.cost;
+    if (r.algorithm == "cbs") cbs_cost[{r.map, r.r, r.scenario, r.agents}] = r.cost;
   }
   // A deterministic spread of instances the study solved quickly, over maps and resolutions.
   std::map<std::tuple<std::string, int, std::string>, int> taken;
-  std::map<std::pair<std::string, int>, std::shared_ptr<const GridSetting>> settings;
+  Settings settings;
   int checked = 0;
   for (const Row& row : rows) {
     if (row.time > 2.0) continue;
     int& n = taken[{row.map, row.r, row.algorithm}];
     if (n >= 12) continue;
     const auto key = std::make_tuple(row.map, row.r, row.scenario, row.agents);
-    if (row.algorithm == "PBS" && !cbs_cost.count(key)) continue;
+    if (row.algorithm == "cbswp" && !cbs_cost.count(key)) continue;
     ++n;
-    auto& setting = settings[{row.map, row.r}];
-    if (!setting) {
-      GridSettings s;
-      s.resolution = row.r;
-      setting = std::make_shared<const GridSetting>(
-          loadMovingAiMap((movingai / "maps" / (row.map + ".map")).string()), s);
-    }
-    const Scenario scen = loadMovingAiScenario(
-        (movingai / "scen-random" / (row.map + "-random-" + std::to_string(row.scenario) + ".scen"))
-            .string());
-    const GridProblem p = makeGridProblem(setting, scen, row.agents);
-    auto solver = makeSolver(row.algorithm == "CBS" ? "cbs" : "cbswp");
+    const GridProblem p =
+        studyProblem(movingai, row.map, row.r, row.scenario, row.agents, settings);
+    auto solver = makeSolver(row.algorithm);
     Termination term = Termination::after(30);
     const SolveResult res = solver->solve(SolveInput{p.instance, *p.conflicts, term, nullptr});
     SCOPED_TRACE(row.map + " r=" + std::to_string(row.r) + " scen " + std::to_string(row.scenario) +
@@ -80,7 +82,7 @@ TEST(StudySample, CbsCostsEqualTheStudysAndCbswpNeverBeatsThem) {
     const ValidationResult v = validateSolution(p.instance, res.solution, *p.geometry);
     EXPECT_TRUE(v.valid) << v.violation;
     const double soc = double(sumOfCosts(res.solution)) / row.r;
-    if (row.algorithm == "CBS") {
+    if (row.algorithm == "cbs") {
       EXPECT_DOUBLE_EQ(soc, row.cost);
     } else {
       EXPECT_GE(soc, cbs_cost.at(key));
@@ -109,19 +111,13 @@ TEST(StudySample, TieBreakingUnderTheConflictModelKeepsHardTreesSmall) {
                                    {"random-32-32-10", 4, 19, 28, "cbswp"}};
   std::map<std::tuple<std::string, int, int, int>, double> cbs_cost;
   for (const Row& r : readSample(reference / "paper-results-sample.csv")) {
-    if (r.algorithm == "CBS") cbs_cost[{r.map, r.r, r.scenario, r.agents}] = r.cost;
+    if (r.algorithm == "cbs") cbs_cost[{r.map, r.r, r.scenario, r.agents}] = r.cost;
   }
+  Settings settings;
   for (const Case& c : cases) {
     SCOPED_TRACE(c.map + " r=" + std::to_string(c.r) + " scen " + std::to_string(c.scenario) +
                  " k=" + std::to_string(c.agents) + " " + c.solver);
-    GridSettings s;
-    s.resolution = c.r;
-    auto setting = std::make_shared<const GridSetting>(
-        loadMovingAiMap((movingai / "maps" / (c.map + ".map")).string()), s);
-    const Scenario scen = loadMovingAiScenario(
-        (movingai / "scen-random" / (c.map + "-random-" + std::to_string(c.scenario) + ".scen"))
-            .string());
-    const GridProblem p = makeGridProblem(setting, scen, c.agents);
+    const GridProblem p = studyProblem(movingai, c.map, c.r, c.scenario, c.agents, settings);
     Termination term = Termination::after(120);
     term.setNodeLimit(2000);
     const SolveResult res =
