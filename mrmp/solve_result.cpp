@@ -14,6 +14,8 @@ const char* toString(SolveStatus status) noexcept {
       return "node_limit";
     case SolveStatus::Interrupted:
       return "interrupted";
+    case SolveStatus::Exhausted:
+      return "exhausted";
   }
   return "unknown";
 }

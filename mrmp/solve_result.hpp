@@ -13,12 +13,16 @@ namespace mrmp {
 enum class SolveStatus : std::uint8_t {
   Solved,       ///< a conflict-free solution was found
   Timeout,      ///< the deadline passed first
-  Infeasible,   ///< the solver proved it cannot find a solution (for complete solvers: none exists)
+  Infeasible,   ///< no solution exists: proven (a goal unreachable from its start, or a complete
+                ///< solver's finished search)
   NodeLimit,    ///< the high-level node limit was reached
   Interrupted,  ///< the stop flag was set
+  Exhausted,    ///< an incomplete solver searched everything it can and found no solution (one
+                ///< may still exist); also a complete solver whose low-level searches were cut
+                ///< by an expansion limit
 };
 
-/// "solved", "timeout", "infeasible", "node_limit" or "interrupted".
+/// "solved", "timeout", "infeasible", "node_limit", "interrupted" or "exhausted".
 const char* toString(SolveStatus status) noexcept;
 
 /// Search effort and time split of one solve.

@@ -75,7 +75,9 @@ SolveResult CbsSolver::solve(const SolveInput& input) {
     LowLevelResult r = session.plan(a, table, use_view ? view.avoidance(a) : nullptr);
     if (r.status != LowLevelStatus::Found) {
       const StopReason why = input.termination.check();
-      return session.finish(why != StopReason::None ? statusFor(why) : SolveStatus::Infeasible);
+      if (why != StopReason::None) return session.finish(statusFor(why));
+      return session.finish(r.status == LowLevelStatus::ExpansionLimit ? SolveStatus::Exhausted
+                                                                       : SolveStatus::Infeasible);
     }
     pool.push_back(std::move(r.path));
     if (use_view) view.set(a, a, pool.back());
@@ -104,6 +106,9 @@ SolveResult CbsSolver::solve(const SolveInput& input) {
   std::vector<std::uint32_t> path_of(n), current_of(n);
   std::iota(current_of.begin(), current_of.end(), 0);
   std::vector<char> have(n);
+  // Whether a branch was dropped because its low-level search hit the expansion limit: then an
+  // empty open list proves nothing.
+  bool cut = false;
 
   // The paths of node i: for each agent, the deepest replanned path on the way to the root.
   auto collect = [&](std::uint32_t i) {
@@ -161,6 +166,7 @@ SolveResult CbsSolver::solve(const SolveInput& input) {
       if (r.status == LowLevelStatus::Stopped) {
         return session.finish(statusFor(input.termination.check()));
       }
+      if (r.status == LowLevelStatus::ExpansionLimit) cut = true;
       if (r.status != LowLevelStatus::Found) continue;  // this branch has no solution
       const long long cost = nodes[id].cost - arrivalTime(pool[path_of[a]]) + arrivalTime(r.path);
       // The child's conflicts: the parent's without agent a's pairs, plus a's new ones.
@@ -180,7 +186,7 @@ SolveResult CbsSolver::solve(const SolveInput& input) {
       ++stats.hl_generated;
     }
   }
-  return session.finish(SolveStatus::Infeasible);
+  return session.finish(cut ? SolveStatus::Exhausted : SolveStatus::Infeasible);
 }
 
 }  // namespace mrmp

@@ -22,6 +22,13 @@
 ///
 /// Guarantees: optimal (minimum sum of costs) under the conflict model, and complete for
 /// solvable instances given enough time (with "ll_max_expansions" = 0).
+///
+/// Status: `solved`; `infeasible` when a goal is unreachable from its start, or when the
+/// constraint tree runs out of nodes (a proof that no solution exists under the conflict model;
+/// instances without a solution usually run into the time or node limit instead, as the tree
+/// is infinite); `exhausted` instead of `infeasible` when a low-level search was cut by
+/// "ll_max_expansions" (the tree was not searched completely); `timeout`, `node_limit`,
+/// `interrupted` from the Termination.
 
 #include "solvers/solver.hpp"
 #include "solvers/space_time_astar.hpp"

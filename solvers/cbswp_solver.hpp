@@ -12,6 +12,10 @@
 /// Guarantees: every returned solution is conflict-free; its cost is never below the optimum
 /// (it is not optimal in general) and the search is incomplete (some solvable instances have no
 /// solution consistent with any total priority order).
+///
+/// Status: `solved`; `infeasible` only when a goal is unreachable from its start (a proof);
+/// `exhausted` when every priority order the tree can reach fails (a solution may still exist:
+/// incomplete); `timeout`, `node_limit`, `interrupted` from the Termination.
 
 #include "solvers/solver.hpp"
 #include "solvers/space_time_astar.hpp"

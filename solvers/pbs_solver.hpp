@@ -7,6 +7,10 @@
 /// depth first: the cheaper child first, the other kept for backtracking.
 ///
 /// Guarantees: returned solutions are conflict-free; neither optimal nor complete.
+///
+/// Status: `solved`; `infeasible` only when a goal is unreachable from its start (a proof);
+/// `exhausted` when the depth-first search has backtracked out of every branch (a solution may
+/// still exist: incomplete); `timeout`, `node_limit`, `interrupted` from the Termination.
 
 #include "solvers/solver.hpp"
 #include "solvers/space_time_astar.hpp"

@@ -66,7 +66,8 @@ SolveResult PpSolver::solve(const SolveInput& input) {
       return session.finish(statusFor(why));
     }
   }
-  return session.finish(SolveStatus::Infeasible);
+  // Every order tried failed: PP is incomplete, so a solution may still exist.
+  return session.finish(SolveStatus::Exhausted);
 }
 
 }  // namespace mrmp

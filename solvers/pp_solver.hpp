@@ -8,6 +8,10 @@
 /// restarts, a failed order is replaced by a random permutation drawn from a seeded generator.
 ///
 /// Guarantees: returned solutions are conflict-free; neither optimal nor complete.
+///
+/// Status: `solved`; `infeasible` only when a goal is unreachable from its start (a proof);
+/// `exhausted` when the first order and every restart failed (a solution may still exist:
+/// incomplete); `timeout`, `interrupted` from the Termination.
 
 #include <cstdint>
 

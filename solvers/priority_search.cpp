@@ -192,7 +192,10 @@ SolveResult Search::run() {
     LowLevelResult r = session_.plan(a, table_, view_.avoidance(a));
     if (r.status != LowLevelStatus::Found) {
       const StopReason why = input_.termination.check();
-      return session_.finish(why != StopReason::None ? statusFor(why) : SolveStatus::Infeasible);
+      if (why != StopReason::None) return session_.finish(statusFor(why));
+      // Unconstrained and with a reachable goal, only the expansion limit can fail a search.
+      return session_.finish(r.status == LowLevelStatus::ExpansionLimit ? SolveStatus::Exhausted
+                                                                        : SolveStatus::Infeasible);
     }
     root.cost += arrivalTime(r.path);
     pool_.push_back(std::move(r.path));
@@ -270,7 +273,8 @@ SolveResult Search::run() {
     }
     for (int i = 0; i < made; ++i) push(children[i]);
   }
-  return session_.finish(SolveStatus::Infeasible);
+  // Every priority order tried failed; the search is incomplete, so this proves nothing.
+  return session_.finish(SolveStatus::Exhausted);
 }
 
 }  // namespace

@@ -32,7 +32,9 @@ class Solver {
   virtual std::string name() const = 0;
   /// The parameters in effect, as key/value pairs (what a result row records).
   virtual ParamList params() const = 0;
-  /// Solves `input`. Never throws for a hard instance: failures are statuses. Throws
+  /// Solves `input`. Never throws for a hard instance: failures are statuses. `infeasible`
+  /// means proven unsolvable (e.g. a goal unreachable from its start); a search that ends
+  /// without a solution and without such a proof (an incomplete solver's) is `exhausted`. Throws
   /// InputError only for an inconsistent input (e.g. a checker for another instance).
   virtual SolveResult solve(const SolveInput& input) = 0;
 };

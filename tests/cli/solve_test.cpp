@@ -71,6 +71,24 @@ TEST_F(SolveCli, ValidateNamesTheFirstViolation) {
   expectOneLineError(err(), "plan.json");
 }
 
+TEST_F(SolveCli, IncompleteSolversExhaustWhereCbsSolves) {
+  // No total priority order solves the swap in a corridor with a pocket in its middle.
+  const std::string instance =
+      "solve -m " + data("pocket-3x2.map") + " -a " + data("pocket-swap.scen") + " -k 2 -t 10 ";
+  ASSERT_EQ(run(instance + "-s cbs --json"), 0) << err();
+  EXPECT_EQ(nlohmann::json::parse(out())["status"], "solved");
+  EXPECT_TRUE(nlohmann::json::parse(out())["valid"].get<bool>());
+  for (const char* solver : {"cbswp", "pbs", "pp"}) {
+    SCOPED_TRACE(solver);
+    EXPECT_EQ(run(instance + "--json -s " + std::string(solver)), 1) << err();
+    const auto j = nlohmann::json::parse(out());
+    EXPECT_EQ(j["status"], "exhausted");
+    EXPECT_FALSE(j["solved"].get<bool>());
+    EXPECT_EQ(run(instance + "-s " + std::string(solver)), 1);
+    EXPECT_NE(out().find("exhausted"), std::string::npos) << out();
+  }
+}
+
 TEST_F(SolveCli, UnsolvedWithinTheLimitsExitsOne) {
   // Two agents swapping the ends of a corridor: no solution; CBS runs into its time limit.
   EXPECT_EQ(run("solve -m " + data("corridor-1x6.map") + " -a " + data("swap.scen") +
@@ -79,10 +97,11 @@ TEST_F(SolveCli, UnsolvedWithinTheLimitsExitsOne) {
   const auto j = nlohmann::json::parse(out());
   EXPECT_FALSE(j["solved"].get<bool>());
   EXPECT_EQ(j["status"], "timeout");
+  // PP tries its order and gives up: that proves nothing, so it is not "infeasible".
   EXPECT_EQ(run("solve -m " + data("corridor-1x6.map") + " -a " + data("swap.scen") +
                 " -k 2 -s pp --json"),
             1);
-  EXPECT_EQ(nlohmann::json::parse(out())["status"], "infeasible");
+  EXPECT_EQ(nlohmann::json::parse(out())["status"], "exhausted");
   EXPECT_EQ(run("solve -m " + data("corridor-1x6.map") + " -a " + data("swap.scen") +
                 " -k 2 --node-limit 20 --json"),
             1);

@@ -92,7 +92,8 @@ TEST(Report, OurFormatCountsOnlyValidSolvedRowsAndFindsVertices) {
            ",ll_max_expansions=0,1,30,midpoint,abc,h,t\n";
   };
   csv += "\n" + row(2, "solved", "3", "true", "cbs") + row(4, "timeout", "", "", "cbs") +
-         row(2, "solved", "3", "false", "pbs");
+         row(2, "solved", "3", "false", "pbs") + row(2, "exhausted", "", "", "cbswp") +
+         row(2, "infeasible", "", "", "pp");
   testing::spit(dir / "results.csv", csv);
   writeReport({dir / "results.csv", dir / "out", ""});
   const auto s = summary(dir / "out");
@@ -100,6 +101,9 @@ TEST(Report, OurFormatCountsOnlyValidSolvedRowsAndFindsVertices) {
   EXPECT_EQ(s.at("open-5-4 2 cbs"), "2 2 1 [63]");
   // Our pbs stays pbs (it is not the study's CBSw/P); an invalid solution counts as unsolved.
   EXPECT_EQ(s.at("open-5-4 2 pbs"), "0 0 0 [63]");
+  // An incomplete solver that gave up (exhausted) has not solved, like an infeasible instance.
+  EXPECT_EQ(s.at("open-5-4 2 cbswp"), "0 0 0 [63]");
+  EXPECT_EQ(s.at("open-5-4 2 pp"), "0 0 0 [63]");
   EXPECT_NE(testing::slurp(dir / "out/index.md").find("INVALID"), std::string::npos);
   EXPECT_EQ(topologyGroup("open-5-4"), "other");
 }

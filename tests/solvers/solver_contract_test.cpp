@@ -144,7 +144,8 @@ TEST(SolverContract, ResolutionFourNeighboursMustKeepApart) {
   const GridMap map(3, 1);
   const GridProblem p = makeProblem(map, 4, {{0, 0, 2, 0}, {2, 0, 0, 0}});
   EXPECT_FALSE(testing::bruteForceOptimum(p.instance, *p.geometry));
-  EXPECT_EQ(solveWith("pp", p, 5).status, SolveStatus::Infeasible);
+  // PP cannot prove that: it has tried its orders, nothing more.
+  EXPECT_EQ(solveWith("pp", p, 5).status, SolveStatus::Exhausted);
   const SolveResult cbs = solveWith("cbs", p, 0.5);
   EXPECT_EQ(cbs.status, SolveStatus::Timeout);
   // Moving in the same direction, one cell apart, is fine.
@@ -157,6 +158,44 @@ TEST(SolverContract, ResolutionFourNeighboursMustKeepApart) {
     ASSERT_TRUE(r.solved()) << name;
     expectValid(q, r);
     EXPECT_EQ(sumOfCosts(r.solution), 16) << name;
+  }
+}
+
+TEST(SolverContract, IncompleteSolversReportExhaustedWhereCbsSolves) {
+  // A 3-cell corridor with a pocket under its middle; the agents swap ends. Whichever agent
+  // goes first takes the straight path and the other can neither pass it nor reach the pocket
+  // in time, so no total priority order has a solution; CBS lets one agent wait in the pocket.
+  const GridMap map = parseRows({"...", "@.@"});
+  const GridProblem p = makeProblem(map, 1, {{0, 0, 2, 0}, {2, 0, 0, 0}});
+  const auto optimum = testing::bruteForceOptimum(p.instance, *p.geometry);
+  ASSERT_TRUE(optimum);
+  const SolveResult cbs = solveWith("cbs", p, 10);
+  ASSERT_TRUE(cbs.solved()) << toString(cbs.status);
+  expectValid(p, cbs);
+  EXPECT_EQ(sumOfCosts(cbs.solution), *optimum);
+  for (const char* name : {"cbswp", "pbs", "pp"}) {
+    const SolveResult r = solveWith(name, p, 10);
+    EXPECT_EQ(r.status, SolveStatus::Exhausted) << name << ": " << toString(r.status);
+    EXPECT_STREQ(toString(r.status), "exhausted");
+  }
+  const SolveResult pp = solveWith("pp", p, 10, {{"restarts", "20"}});
+  EXPECT_EQ(pp.status, SolveStatus::Exhausted);
+}
+
+TEST(SolverContract, CbsCutByTheExpansionLimitIsExhaustedNotInfeasible) {
+  // The corridor swap has no solution, but with an expansion limit CBS's low level gives up
+  // rather than proving a branch empty: what remains is no proof. With 3 expansions the root's
+  // search fails; with 10 the root is planned and every branch below it is cut.
+  const GridProblem p = makeProblem(GridMap(6, 1), 1, {{0, 0, 5, 0}, {5, 0, 0, 0}});
+  const SolveResult at_root = solveWith("cbs", p, 10, {{"ll_max_expansions", "3"}});
+  EXPECT_EQ(at_root.status, SolveStatus::Exhausted) << toString(at_root.status);
+  EXPECT_EQ(at_root.stats.hl_expanded, 0u);
+  const SolveResult below = solveWith("cbs", p, 10, {{"ll_max_expansions", "10"}});
+  EXPECT_EQ(below.status, SolveStatus::Exhausted) << toString(below.status);
+  EXPECT_GE(below.stats.hl_expanded, 1u);
+  for (const char* name : {"cbswp", "pbs"}) {
+    EXPECT_EQ(solveWith(name, p, 10, {{"ll_max_expansions", "3"}}).status, SolveStatus::Exhausted)
+        << name;
   }
 }
 
@@ -185,7 +224,11 @@ TEST(SolverContract, NodeLimitAndStopFlagEndTheSearch) {
     Termination limit;
     limit.setNodeLimit(50);
     const SolveResult r = s->solve(SolveInput{p.instance, *p.conflicts, limit, nullptr});
-    EXPECT_TRUE(r.status == SolveStatus::NodeLimit || r.status == SolveStatus::Infeasible) << name;
+    // CBS is complete: only it may prove infeasibility; the priority searches may exhaust.
+    EXPECT_TRUE(r.status == SolveStatus::NodeLimit ||
+                r.status ==
+                    (std::string(name) == "cbs" ? SolveStatus::Infeasible : SolveStatus::Exhausted))
+        << name << ": " << toString(r.status);
     EXPECT_LE(r.stats.hl_expanded, 50u) << name;
     std::atomic<bool> stop{true};
     Termination stopped;
