@@ -9,3 +9,7 @@ mrmp_add_test(experiments_sweep_runner_test SOURCES sweep_runner_test.cpp
 add_dependencies(experiments_sweep_runner_test mrmp_cli)
 mrmp_add_test(experiments_report_test SOURCES report_test.cpp LIBS mrmp::experiments mrmp::envs)
 add_dependencies(experiments_report_test mrmp_cli)
+# A sweep as a Slurm job array on a single-node cluster the script starts (skips without Slurm).
+add_test(NAME slurm_campaign
+         COMMAND ${PROJECT_SOURCE_DIR}/scripts/slurm-test.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(slurm_campaign PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 PROCESSORS 2)
