@@ -1,5 +1,6 @@
 #include "envs/movingai.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -263,6 +264,27 @@ void saveMovingAiScenario(const Scenario& scenario, const std::string& path) {
   if (!out) throw InputError("error while writing scenario file " + path);
 }
 
+std::string scenarioMapName(const std::string& column) {
+  // Both separators: a scenario written on Windows may name "maps\x.map".
+  const std::size_t slash = column.find_last_of("/\\");
+  std::string name = slash == std::string::npos ? column : column.substr(slash + 1);
+  const std::size_t dot = name.rfind('.');
+  if (dot != std::string::npos && dot > 0) name.erase(dot);
+  return name;
+}
+
+void checkScenarioMap(const Scenario& scenario, const std::string& map_name, std::size_t entries) {
+  if (map_name.empty()) return;
+  const std::size_t n = std::min(entries, scenario.entries.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    const ScenarioEntry& e = scenario.entries[i];
+    if (e.map.empty() || scenarioMapName(e.map) == map_name) continue;
+    throw ParseError(scenario.file, e.line,
+                     "map name '" + e.map + "' does not match the map '" + map_name +
+                         "' (compared by file name)");
+  }
+}
+
 std::vector<ScenarioEntry> scenarioAgents(const Scenario& scenario, const GridMap& map,
                                           int agents) {
   const int available = int(scenario.entries.size());
@@ -271,6 +293,7 @@ std::vector<ScenarioEntry> scenarioAgents(const Scenario& scenario, const GridMa
                      "asks for " + std::to_string(agents) + " agents but the file has " +
                          std::to_string(available));
   }
+  if (!scenario.file.empty()) checkScenarioMap(scenario, map.name(), std::size_t(agents));
   std::vector<ScenarioEntry> result(scenario.entries.begin(), scenario.entries.begin() + agents);
   std::unordered_map<long long, int> start_owner;
   std::unordered_map<long long, int> goal_owner;

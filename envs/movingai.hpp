@@ -2,6 +2,7 @@
 /// \file
 /// Readers and writers of the MovingAI MAPF benchmark formats (.map octile grids, .scen files).
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -46,9 +47,21 @@ Scenario loadMovingAiScenario(const std::string& path);
 /// Writes a `version 1` .scen file. Throws InputError if the file cannot be written.
 void saveMovingAiScenario(const Scenario& scenario, const std::string& path);
 
-/// The first `agents` entries of `scenario`, checked against `map`: enough entries, map size as
-/// declared, starts and goals on passable cells, no two agents with the same start or the same
-/// goal. Throws ParseError naming the scenario file and the offending line.
+/// The map a scenario's map column names: its file name without folder and extension
+/// ("maps/room-8x8.map" and "room-8x8.map" name "room-8x8", as GridMap::name() does).
+std::string scenarioMapName(const std::string& column);
+
+/// Checks that the first `entries` entries of `scenario` (all by default) name the map
+/// `map_name` (a map file stem, e.g. GridMap::name()) in their map column, compared by
+/// scenarioMapName. Throws ParseError naming the scenario file, the first mismatching line and
+/// both names. Entries with an empty column and an empty `map_name` are not checked.
+void checkScenarioMap(const Scenario& scenario, const std::string& map_name,
+                      std::size_t entries = std::size_t(-1));
+
+/// The first `agents` entries of `scenario`, checked against `map`: enough entries, the map
+/// column naming `map` (checkScenarioMap, for a scenario read from a file: non-empty `file`),
+/// map size as declared, starts and goals on passable cells, no two agents with the same start
+/// or the same goal. Throws ParseError naming the scenario file and the offending line.
 std::vector<ScenarioEntry> scenarioAgents(const Scenario& scenario, const GridMap& map, int agents);
 
 }  // namespace mrmp

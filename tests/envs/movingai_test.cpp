@@ -292,6 +292,55 @@ TEST_F(ScenarioAgents, SizeMismatch) {
                     2, 3, "does not match"));
 }
 
+TEST_F(ScenarioAgents, TheMapColumnMustNameTheMap) {
+  const std::string good = "0\tblocked.map\t5\t5\t2\t0\t4\t0\t2";
+  EXPECT_TRUE(fails({good, "0\trandom-32-32-10.map\t5\t5\t4\t4\t3\t0\t2"}, 2, 3,
+                    "map name 'random-32-32-10.map' does not match the map 'blocked'"));
+  EXPECT_TRUE(fails({"0\tblocked-2.map\t5\t5\t2\t0\t4\t0\t2"}, 1, 2, "'blocked-2.map'"));
+  // Only the requested agents' lines count.
+  const Scenario two = scenario({good, "0\tother.map\t5\t5\t4\t4\t3\t0\t2"});
+  const GridMap map = loadMovingAiMap(dataFile("blocked.map"));
+  EXPECT_EQ(scenarioAgents(two, map, 1).size(), 1u);
+  // The file name decides, not the folder (either separator).
+  const Scenario folders = scenario({"0\tmaps/blocked.map\t5\t5\t2\t0\t4\t0\t2",
+                                     "0\tC:\\maps\\blocked.map\t5\t5\t4\t4\t3\t0\t2"});
+  EXPECT_EQ(scenarioAgents(folders, map, 2).size(), 2u);
+  // A scenario built in memory (no file) names no map of its own.
+  Scenario memory = two;
+  memory.file.clear();
+  EXPECT_EQ(scenarioAgents(memory, map, 2).size(), 2u);
+}
+
+TEST(MovingAiScenario, MapNamesComparedByFileStem) {
+  EXPECT_EQ(scenarioMapName("room-8x8.map"), "room-8x8");
+  EXPECT_EQ(scenarioMapName("maps/room-8x8.map"), "room-8x8");
+  EXPECT_EQ(scenarioMapName("a\\b\\room.map"), "room");
+  EXPECT_EQ(scenarioMapName("room"), "room");
+  EXPECT_EQ(scenarioMapName("den.312d.map"), "den.312d");
+  Scenario scen;
+  scen.file = "s.scen";
+  scen.entries.push_back({0, "x.map", 4, 4, 0, 0, 1, 1, 1.0, 2});
+  scen.entries.push_back({0, "y.map", 4, 4, 1, 0, 1, 2, 1.0, 3});
+  EXPECT_TRUE(throwsParseError([&] { checkScenarioMap(scen, "x"); }, "s.scen", 3));
+  EXPECT_NO_THROW(checkScenarioMap(scen, "x", 1));
+  EXPECT_TRUE(throwsParseError([&] { checkScenarioMap(scen, "y"); }, "s.scen", 2));
+}
+
+TEST(MovingAiBenchmark, EveryStudyScenarioNamesItsMap) {
+  MRMP_REQUIRE_MOVINGAI(dir);
+  int files = 0;
+  for (const auto& entry : fs::directory_iterator(dir / "scen-random")) {
+    const std::string stem = entry.path().stem().string();  // <map>-random-<id>
+    const std::size_t cut = stem.rfind("-random-");
+    ASSERT_NE(cut, std::string::npos) << stem;
+    EXPECT_NO_THROW(
+        checkScenarioMap(loadMovingAiScenario(entry.path().string()), stem.substr(0, cut)))
+        << entry.path();
+    ++files;
+  }
+  EXPECT_EQ(files, 27 * 25);
+}
+
 TEST_F(MovingAiFiles, SaveLoadRoundTrip) {
   GridMap map(5, 3);
   map.setBlocked(0, 0);
