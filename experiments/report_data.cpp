@@ -7,6 +7,7 @@
 
 #include "experiments/csv_table.hpp"
 #include "experiments/map_topology.hpp"
+#include "experiments/result_row.hpp"
 #include "mrmp/error.hpp"
 
 namespace mrmp {
@@ -67,6 +68,8 @@ ReportData loadReportData(const std::string& path) {
   const char* names[9] = {"map_name", "resolution", "scenario",        "algorithm",  "agents",
                           "time",     "cost",       "evaluated_nodes", "total_nodes"};
   for (int i = 0; i < 9; ++i) col[i] = t.requireColumn(names[i]);
+  // Every number finite and in range, every status known: one bad row must not reach a figure.
+  checkResultTable(t);
   const int status = t.column("status");
   const int valid = t.column("valid");
   const int params = t.column("params");

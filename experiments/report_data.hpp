@@ -45,7 +45,8 @@ std::string solverDisplayName(const std::string& label);
 /// algorithm, agents, time, cost, evaluated_nodes, total_nodes). A row is solved when its status
 /// is solved and valid is not false (files with a status column) or when it has a cost (the
 /// study's files). Throws ParseError naming the file, line and column for a missing column or a
-/// malformed value.
+/// value checkResultTable rejects (NaN, infinite or negative times and costs, agents that are not
+/// whole numbers >= 1, a resolution < 1, an unknown status...).
 ReportData loadReportData(const std::string& path);
 
 /// One line of the summary: a (map, resolution, solver) of Table II.

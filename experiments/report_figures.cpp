@@ -1,6 +1,7 @@
 #include "experiments/report_figures.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <set>
 #include <tuple>
@@ -38,7 +39,9 @@ SvgPlot runtimePlot(const std::vector<const ReportRecord*>& records,
     for (std::size_t ri = 0; ri < rs.size(); ++ri) {
       std::vector<double> times;
       for (const ReportRecord* r : records) {
-        if (r->solved && r->solver == solvers[si] && r->resolution == rs[ri]) {
+        // A NaN would break the sort's ordering; loadReportData never gives one.
+        if (r->solved && r->solver == solvers[si] && r->resolution == rs[ri] &&
+            std::isfinite(r->time_s)) {
           times.push_back(std::max(r->time_s, 1e-6));
         }
       }
@@ -101,7 +104,7 @@ SvgPlot costRatioPlot(const std::vector<const ReportRecord*>& records, const std
   std::map<Key, double> cbs;
   std::map<Key, double> cbswp;
   for (const ReportRecord* r : records) {
-    if (!r->solved || !r->cost) continue;
+    if (!r->solved || !r->cost || !std::isfinite(*r->cost)) continue;
     const Key key{r->map, r->resolution, r->unit, r->agents};
     if (r->solver == "cbs") cbs[key] = *r->cost;
     if (r->solver == "cbswp") cbswp[key] = *r->cost;

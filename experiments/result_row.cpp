@@ -1,7 +1,11 @@
 #include "experiments/result_row.hpp"
 
+#include <charconv>
+#include <cmath>
 #include <cstdio>
-#include <stdexcept>
+#include <map>
+#include <set>
+#include <system_error>
 #include <type_traits>
 
 #include "experiments/series_schedule.hpp"
@@ -26,7 +30,71 @@ std::string optional(const std::optional<T>& v) {
   }
 }
 
-/// Reads fields in column order, naming the column of a malformed one.
+/// Parses the whole of `text` as a decimal T (from_chars: no sign for unsigned, no spaces).
+template <class T>
+bool parseWhole(const std::string& text, T& value) {
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  return !text.empty() && ec == std::errc() && ptr == end;
+}
+
+/// What a results column holds.
+enum class Kind {
+  Text,       ///< anything
+  Positive,   ///< whole number in [1, 1000000]
+  Count,      ///< whole number >= 0 (64 bits)
+  Steps,      ///< whole number >= 0
+  Number,     ///< finite number >= 0
+  Status,     ///< isKnownStatus
+  Valid,      ///< true or false
+  EdgeCheck,  ///< midpoint or swept
+};
+
+struct ColumnRule {
+  Kind kind;
+  bool may_be_empty;
+};
+
+/// The rule of `column`, or nullptr for a column of neither our nor the study's format.
+const ColumnRule* ruleOf(const std::string& column) {
+  static const std::map<std::string, ColumnRule> kRules = {
+      {"map_name", {Kind::Text, true}},
+      {"resolution", {Kind::Positive, false}},
+      {"scenario", {Kind::Positive, false}},
+      {"algorithm", {Kind::Text, true}},
+      {"agents", {Kind::Positive, false}},
+      {"time", {Kind::Number, true}},
+      {"cost", {Kind::Number, true}},
+      {"evaluated_nodes", {Kind::Count, false}},
+      {"total_nodes", {Kind::Count, false}},
+      {"status", {Kind::Status, false}},
+      {"soc_steps", {Kind::Steps, true}},
+      {"makespan", {Kind::Steps, true}},
+      {"ll_searches", {Kind::Count, false}},
+      {"ll_expanded", {Kind::Count, false}},
+      {"ll_generated", {Kind::Count, false}},
+      {"low_level_s", {Kind::Number, false}},
+      {"conflicts_s", {Kind::Number, false}},
+      {"peak_rss_mb", {Kind::Number, false}},
+      {"valid", {Kind::Valid, true}},
+      {"params", {Kind::Text, true}},
+      {"seed", {Kind::Count, false}},
+      {"time_limit", {Kind::Number, false}},
+      {"edge_check", {Kind::EdgeCheck, true}},
+      {"git_revision", {Kind::Text, true}},
+      {"host", {Kind::Text, true}},
+      {"timestamp", {Kind::Text, true}},
+  };
+  const auto it = kRules.find(column);
+  return it == kRules.end() ? nullptr : &it->second;
+}
+
+/// "'text'", cut short when long.
+std::string quoted(const std::string& text) {
+  return "'" + (text.size() > 40 ? text.substr(0, 40) + "..." : text) + "'";
+}
+
+/// Reads fields in column order; resultFieldError has checked them.
 class FieldReader {
  public:
   explicit FieldReader(const std::vector<std::string>& fields) : fields_(fields) {}
@@ -34,32 +102,21 @@ class FieldReader {
   const std::string& text() { return fields_[i_++]; }
 
   long long integer() {
-    const std::string& s = text();
-    try {
-      std::size_t used = 0;
-      const long long v = std::stoll(s, &used);
-      if (used == s.size()) return v;
-    } catch (const std::logic_error&) {
-    }
-    throw InputError("column " + resultColumns()[i_ - 1] + ": expected an integer, got '" + s +
-                     "'");
+    long long v = 0;
+    parseWhole(text(), v);
+    return v;
   }
 
   std::uint64_t count() {
-    const long long v = integer();
-    if (v < 0) throw InputError("column " + resultColumns()[i_ - 1] + ": negative count");
-    return std::uint64_t(v);
+    std::uint64_t v = 0;
+    parseWhole(text(), v);
+    return v;
   }
 
   double real() {
-    const std::string& s = text();
-    try {
-      std::size_t used = 0;
-      const double v = std::stod(s, &used);
-      if (used == s.size()) return v;
-    } catch (const std::logic_error&) {
-    }
-    throw InputError("column " + resultColumns()[i_ - 1] + ": expected a number, got '" + s + "'");
+    double v = 0;
+    parseWhole(text(), v);
+    return v;
   }
 
   bool empty() const { return fields_[i_].empty(); }
@@ -112,10 +169,95 @@ std::vector<std::string> toFields(const ResultRow& r) {
           r.timestamp};
 }
 
+bool isKnownStatus(const std::string& status) {
+  static const std::set<std::string> kKnown = {"solved",
+                                               "timeout",
+                                               "infeasible",
+                                               "exhausted",
+                                               "node_limit",
+                                               "interrupted",
+                                               row_status::kError,
+                                               row_status::kCrash,
+                                               row_status::kKilled,
+                                               row_status::kOutOfMemory};
+  return kKnown.count(status) > 0;
+}
+
+std::string resultFieldError(const std::string& column, const std::string& value) {
+  const ColumnRule* rule = ruleOf(column);
+  if (rule == nullptr || rule->kind == Kind::Text) return {};
+  if (value.empty()) return rule->may_be_empty ? std::string() : "empty";
+  switch (rule->kind) {
+    case Kind::Text:
+      return {};
+    case Kind::Positive: {
+      long long v = 0;
+      if (!parseWhole(value, v)) return "expected a whole number, got " + quoted(value);
+      if (v < 1 || v > 1000000) return "must be in [1, 1000000], got " + value;
+      return {};
+    }
+    case Kind::Count: {
+      if (value[0] == '-') return "must not be negative, got " + quoted(value);
+      std::uint64_t v = 0;
+      if (!parseWhole(value, v)) return "expected a whole number, got " + quoted(value);
+      return {};
+    }
+    case Kind::Steps: {
+      long long v = 0;
+      if (!parseWhole(value, v)) return "expected a whole number, got " + quoted(value);
+      if (v < 0) return "must not be negative, got " + quoted(value);
+      return {};
+    }
+    case Kind::Number: {
+      double v = 0;
+      if (!parseWhole(value, v)) return "expected a number, got " + quoted(value);
+      if (!std::isfinite(v) || v < 0) {
+        return "must be a finite number >= 0, got " + quoted(value);
+      }
+      return {};
+    }
+    case Kind::Status:
+      return isKnownStatus(value) ? std::string() : "unknown status " + quoted(value);
+    case Kind::Valid:
+      return value == "true" || value == "false"
+                 ? std::string()
+                 : "expected true, false or nothing, got " + quoted(value);
+    case Kind::EdgeCheck:
+      return value == "midpoint" || value == "swept"
+                 ? std::string()
+                 : "expected midpoint or swept, got " + quoted(value);
+  }
+  return {};
+}
+
+void checkResultTable(const CsvTable& table) {
+  std::vector<std::size_t> checked;
+  for (std::size_t c = 0; c < table.header.size(); ++c) {
+    if (ruleOf(table.header[c]) != nullptr) checked.push_back(c);
+  }
+  for (std::size_t i = 0; i < table.rows.size(); ++i) {
+    for (const std::size_t c : checked) {
+      const std::string why = resultFieldError(table.header[c], table.rows[i][c]);
+      if (!why.empty()) {
+        throw ParseError(table.file, i < table.lines.size() ? table.lines[i] : 0,
+                         "column " + table.header[c] + ": " + why);
+      }
+    }
+  }
+}
+
 ResultRow rowFromFields(const std::vector<std::string>& fields) {
   if (fields.size() != resultColumns().size()) {
     throw InputError("expected " + std::to_string(resultColumns().size()) + " fields, got " +
                      std::to_string(fields.size()));
+  }
+  for (std::size_t i = 0; i < fields.size(); ++i) {
+    const std::string& column = resultColumns()[i];
+    // The study's format may leave time empty; our rows always have it.
+    const std::string why = column == "time" && fields[i].empty()
+                                ? std::string("empty")
+                                : resultFieldError(column, fields[i]);
+    if (!why.empty()) throw InputError("column " + column + ": " + why);
   }
   FieldReader f(fields);
   ResultRow r;
@@ -146,12 +288,8 @@ ResultRow rowFromFields(const std::vector<std::string>& fields) {
   r.low_level_s = f.real();
   r.conflicts_s = f.real();
   r.peak_rss_mb = f.real();
-  const std::string valid = f.text();
-  if (valid == "true" || valid == "false") {
-    r.valid = valid == "true";
-  } else if (!valid.empty()) {
-    throw InputError("column valid: expected true, false or nothing, got '" + valid + "'");
-  }
+  const std::string& valid = f.text();
+  if (!valid.empty()) r.valid = valid == "true";
   r.params = f.text();
   r.seed = f.count();
   r.time_limit = f.real();

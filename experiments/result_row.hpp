@@ -8,10 +8,12 @@
 #include <string>
 #include <vector>
 
+#include "experiments/csv_table.hpp"
+
 namespace mrmp {
 
-/// Statuses of a row beyond the solver's own (solved, timeout, infeasible, node_limit,
-/// interrupted).
+/// Statuses of a row beyond the solver's own (solved, timeout, infeasible, exhausted,
+/// node_limit, interrupted).
 namespace row_status {
 inline constexpr const char* kError = "error";                ///< the instance could not be built
 inline constexpr const char* kCrash = "crash";                ///< the child died of a signal
@@ -61,9 +63,26 @@ const std::vector<std::string>& resultColumns();
 /// The row's fields, in resultColumns() order (empty fields for absent values).
 std::vector<std::string> toFields(const ResultRow& row);
 
+/// Whether a row may have `status`: a solver's (solved, timeout, infeasible, exhausted,
+/// node_limit, interrupted) or a row_status.
+bool isKnownStatus(const std::string& status);
+
+/// Why `value` is not a valid field of results column `column`, or empty when it is (and for
+/// columns resultColumns() does not have). Numbers are plain decimal text, finite and
+/// non-negative; resolution, scenario and agents are whole numbers >= 1; cost, soc_steps,
+/// makespan and valid may be empty, and so may time (the study's files are read as 0); status
+/// is known (isKnownStatus); valid and edge_check may be empty, else true or false, and
+/// midpoint or swept.
+std::string resultFieldError(const std::string& column, const std::string& value);
+
 /// The row of `fields` (resultColumns() order). Throws InputError for a bad field count or a
-/// malformed number, naming the column.
+/// field resultFieldError rejects, naming the column.
 ResultRow rowFromFields(const std::vector<std::string>& fields);
+
+/// Checks every field of `table` whose column resultColumns() has (the study's nine columns and
+/// ours; others pass) with resultFieldError. Throws ParseError naming the table's file, the line
+/// and the column of the first bad field.
+void checkResultTable(const CsvTable& table);
 
 /// The series key of `row` (see Series::key).
 std::string rowSeriesKey(const ResultRow& row);

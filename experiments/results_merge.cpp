@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <set>
 
+#include "experiments/result_row.hpp"
 #include "mrmp/error.hpp"
 
 namespace mrmp {
@@ -60,6 +61,7 @@ CsvTable mergeResultTables(const std::vector<CsvTable>& tables) {
     if (t.header != out.header) {
       throw InputError(t.file + ": header differs from " + tables.front().file + "'s");
     }
+    checkResultTable(t);
     for (const auto& row : t.rows) {
       std::vector<std::string> k;
       for (const std::size_t c : key) k.push_back(row[c]);

@@ -21,7 +21,8 @@ bool keyLess(const std::vector<std::string>& a, const std::vector<std::string>& 
 
 /// The rows of every table, each instance key once (its first occurrence in argument order),
 /// sorted by key. All tables must have the same header; throws InputError naming the file
-/// whose header differs.
+/// whose header differs, and ParseError naming the file, line and column of a field
+/// checkResultTable rejects.
 CsvTable mergeResultTables(const std::vector<CsvTable>& tables);
 
 }  // namespace mrmp

@@ -27,9 +27,13 @@ std::string tickLabel(double v) {
   return buf;
 }
 
-/// Round tick positions covering [lo, hi].
+/// At most this many ticks per axis, whatever the data.
+constexpr int kMaxTicks = 12;
+
+/// Round tick positions covering [lo, hi] (none for a non-finite or empty range).
 std::vector<double> linearTicks(double lo, double hi) {
   const double span = hi - lo;
+  if (!std::isfinite(span) || !(span > 0)) return {};
   const double raw = span / 6.0;
   const double mag = std::pow(10.0, std::floor(std::log10(raw)));
   double step = mag;
@@ -38,11 +42,23 @@ std::vector<double> linearTicks(double lo, double hi) {
     if (span / step <= 8.0) break;
   }
   std::vector<double> out;
-  for (double t = std::ceil(lo / step - 1e-9) * step; t <= hi + step * 1e-9; t += step) {
+  const double first = std::ceil(lo / step - 1e-9) * step;
+  for (int i = 0; i <= kMaxTicks; ++i) {
+    const double t = first + i * step;
+    if (!(t <= hi + step * 1e-9)) break;
     out.push_back(t);
   }
   return out;
 }
+
+/// Whether a data point can be drawn: finite, and x > 0 on a log axis.
+bool drawable(double x, double y, bool log_x) {
+  return std::isfinite(x) && std::isfinite(y) && (!log_x || x > 0);
+}
+
+/// A pixel coordinate kept within a few plot sizes of the area (the clip path hides the rest),
+/// so far-away points still print as short numbers.
+double clampPixel(double v) { return std::max(-1e5, std::min(1e5, v)); }
 
 /// Maps data coordinates to the plot area.
 struct Axes {
@@ -85,8 +101,12 @@ SvgPlot::SvgPlot(std::string title, std::string x_label, std::string y_label)
     : title_(std::move(title)), x_label_(std::move(x_label)), y_label_(std::move(y_label)) {}
 
 bool SvgPlot::empty() const {
-  return std::all_of(series_.begin(), series_.end(),
-                     [](const PlotSeries& s) { return s.points.empty(); });
+  for (const PlotSeries& s : series_) {
+    for (const auto& [x, y] : s.points) {
+      if (drawable(x, y, log_x_)) return false;
+    }
+  }
+  return true;
 }
 
 std::string SvgPlot::render() const {
@@ -97,7 +117,7 @@ std::string SvgPlot::render() const {
   double ymax = -xmin;
   for (const PlotSeries& s : series_) {
     for (const auto& [x, y] : s.points) {
-      if (log_x_ && x <= 0) continue;
+      if (!drawable(x, y, log_x_)) continue;
       const double v = log_x_ ? std::log10(x) : x;
       xmin = std::min(xmin, v);
       xmax = std::max(xmax, v);
@@ -106,6 +126,7 @@ std::string SvgPlot::render() const {
     }
   }
   for (const double y : reference_y_) {
+    if (!std::isfinite(y)) continue;
     ymin = std::min(ymin, y);
     ymax = std::max(ymax, y);
   }
@@ -127,13 +148,23 @@ std::string SvgPlot::render() const {
     a.x0 = xmin - pad;
     a.x1 = xmax + pad;
   }
-  if (y_range_) {
+  if (!std::isfinite(a.x1 - a.x0)) {
+    // Data spanning more than a double (e.g. -1e308 and 1e308): no usable scale.
+    a.x0 = 0;
+    a.x1 = 1;
+  }
+  if (y_range_ && std::isfinite(y_range_->second - y_range_->first) &&
+      y_range_->second > y_range_->first) {
     a.y0 = y_range_->first;
     a.y1 = y_range_->second;
   } else {
     const double pad = ymax > ymin ? 0.06 * (ymax - ymin) : std::max(1.0, std::abs(ymax) * 0.1);
     a.y0 = ymin - pad;
     a.y1 = ymax + pad;
+    if (!std::isfinite(a.y1 - a.y0)) {
+      a.y0 = 0;
+      a.y1 = 1;
+    }
   }
 
   std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + fmt(kWidth) +
@@ -146,19 +177,26 @@ std::string SvgPlot::render() const {
     svg += "<text x=\"" + fmt(kWidth / 2) + "\" y=\"44\" text-anchor=\"middle\" fill=\"#555\">" +
            xmlEscape(note_) + "</text>\n";
   }
-  // Grid and ticks.
-  std::vector<double> xt;
+  // Grid and ticks: (pixel, label).
+  std::vector<std::pair<double, std::string>> xt;
   if (log_x_) {
-    for (double d = a.x0; d <= a.x1 + 1e-9; d += 1) xt.push_back(std::pow(10.0, d));
+    // One tick per decade, or per several decades for a wide range. Positions come from the
+    // exponent, so 1e308 and beyond need no double that overflows.
+    const double step = std::max(1.0, std::ceil((a.x1 - a.x0) / kMaxTicks));
+    for (int i = 0; i <= kMaxTicks && a.x0 + i * step <= a.x1 + 1e-9; ++i) {
+      const double d = a.x0 + i * step;
+      const double x = kLeft + (d - a.x0) / (a.x1 - a.x0) * (kRight - kLeft);
+      const double t = std::pow(10.0, d);
+      xt.emplace_back(x, std::isfinite(t) ? tickLabel(t) : "1e" + tickLabel(d));
+    }
   } else {
-    xt = linearTicks(a.x0, a.x1);
+    for (const double t : linearTicks(a.x0, a.x1)) xt.emplace_back(a.px(t), tickLabel(t));
   }
-  for (const double t : xt) {
-    const double x = a.px(t);
+  for (const auto& [x, label] : xt) {
     svg += "<line x1=\"" + fmt(x) + "\" y1=\"" + fmt(kTop) + "\" x2=\"" + fmt(x) + "\" y2=\"" +
            fmt(kBottom) + "\" stroke=\"#e5e5e5\"/>\n";
     svg += "<text x=\"" + fmt(x) + "\" y=\"" + fmt(kBottom + 18) + "\" text-anchor=\"middle\">" +
-           tickLabel(t) + "</text>\n";
+           label + "</text>\n";
   }
   for (const double t : linearTicks(a.y0, a.y1)) {
     const double y = a.py(t);
@@ -175,8 +213,10 @@ std::string SvgPlot::render() const {
   svg += "<text transform=\"translate(22 " + fmt((kTop + kBottom) / 2) +
          ") rotate(-90)\" text-anchor=\"middle\">" + xmlEscape(y_label_) + "</text>\n";
   for (const double y : reference_y_) {
-    svg += "<line x1=\"" + fmt(kLeft) + "\" y1=\"" + fmt(a.py(y)) + "\" x2=\"" + fmt(kRight) +
-           "\" y2=\"" + fmt(a.py(y)) + "\" stroke=\"#888\" stroke-dasharray=\"2,3\"/>\n";
+    if (!std::isfinite(y)) continue;
+    const double py = clampPixel(a.py(y));
+    svg += "<line x1=\"" + fmt(kLeft) + "\" y1=\"" + fmt(py) + "\" x2=\"" + fmt(kRight) +
+           "\" y2=\"" + fmt(py) + "\" stroke=\"#888\" stroke-dasharray=\"2,3\"/>\n";
   }
   // Series, clipped to the plot area.
   svg += "<clipPath id=\"area\"><rect x=\"" + fmt(kLeft) + "\" y=\"" + fmt(kTop) + "\" width=\"" +
@@ -185,7 +225,9 @@ std::string SvgPlot::render() const {
   for (const PlotSeries& s : series_) {
     std::vector<std::pair<double, double>> pts;
     for (const auto& p : s.points) {
-      if (!log_x_ || p.first > 0) pts.emplace_back(a.px(p.first), a.py(p.second));
+      if (drawable(p.first, p.second, log_x_)) {
+        pts.emplace_back(clampPixel(a.px(p.first)), clampPixel(a.py(p.second)));
+      }
     }
     if (pts.empty()) continue;
     const std::string opacity = fmt(s.opacity);

@@ -29,6 +29,10 @@ struct PlotSeries {
 };
 
 /// A chart: title, axis labels, legend, series.
+///
+/// Points with a NaN or infinite coordinate (and x <= 0 on a log axis) are left out, axes have at
+/// most a dozen ticks whatever the data's range, and every coordinate written is a short finite
+/// number: no "nan" or "inf" reaches the SVG, and no value makes it large.
 class SvgPlot {
  public:
   /// An empty chart.
@@ -44,7 +48,7 @@ class SvgPlot {
   void setNote(std::string note) { note_ = std::move(note); }
   /// Adds a series.
   void add(PlotSeries series) { series_.push_back(std::move(series)); }
-  /// Whether no series has a point.
+  /// Whether no series has a point that can be drawn.
   bool empty() const;
   /// The chart as an SVG document.
   std::string render() const;

@@ -13,3 +13,6 @@ add_dependencies(experiments_report_test mrmp_cli)
 add_test(NAME slurm_campaign
          COMMAND ${PROJECT_SOURCE_DIR}/scripts/slurm-test.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(slurm_campaign PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 PROCESSORS 2)
+mrmp_add_test(experiments_hostile_results_test SOURCES hostile_results_test.cpp
+              LIBS mrmp::experiments mrmp::envs)
+add_dependencies(experiments_hostile_results_test mrmp_cli)

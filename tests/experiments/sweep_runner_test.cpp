@@ -233,6 +233,7 @@ TEST(ChildProcess, CrashesKillsAndResultsBecomeRows) {
   EXPECT_EQ(outcomeOf([] { return std::string("garbage"); }).row.status, "crash");
   InstanceOutcome sent;
   sent.row.map_name = "m";
+  sent.row.agents = 4;  // rows always carry their agent count (>= 1)
   sent.row.status = "solved";
   sent.row.cost = 3.5;
   sent.message = "hello";
@@ -254,6 +255,7 @@ TEST(ChildProcess, AddressSpaceLimitTurnsIntoBadAlloc) {
     }
     limit.release();
     InstanceOutcome o;
+    o.row.agents = 4;
     o.row.status = failed ? "out_of_memory" : "solved";
     return encodeOutcome(o);
   });
