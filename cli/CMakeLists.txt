@@ -1,4 +1,4 @@
-add_executable(mrmp_cli main.cpp process_info.cpp grid_options.cpp problem_options.cpp cmd_generate.cpp cmd_roadmap.cpp
+add_executable(mrmp_cli main.cpp process_info.cpp number_checks.cpp grid_options.cpp problem_options.cpp cmd_generate.cpp cmd_roadmap.cpp
                         cmd_solve.cpp cmd_validate.cpp cmd_experiment.cpp cmd_merge.cpp
                         cmd_report.cpp)
 set_target_properties(mrmp_cli PROPERTIES OUTPUT_NAME mrmp RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "cli/number_checks.hpp"
 #include "experiments/series_schedule.hpp"
 #include "experiments/sweep_config.hpp"
 #include "experiments/sweep_runner.hpp"
@@ -170,7 +171,7 @@ Command addExperimentCommand(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingFile);
   sub->add_option("-j,--jobs", o->jobs, "Instances run at once (default: number of cores)")
-      ->check(CLI::PositiveNumber);
+      ->check(integerIn(1, 1024));
   sub->add_option("-o,--out", o->out, "Output folder (default: out/<sweep name>)");
   sub->add_option("--shard", o->shard, "Run slice I of N of the series (1-based), e.g. 2/8")
       ->capture_default_str();

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/number_checks.hpp"
 #include "envs/map_generator.hpp"
 #include "envs/movingai.hpp"
 #include "mrmp/error.hpp"
@@ -63,29 +64,42 @@ Command addGenerateCommand(CLI::App& app) {
   CLI::App* map_cmd =
       generate->add_subcommand("map", "Generate an octile .map (empty, random, room or maze)");
   map_cmd->add_option("--kind", map_options->kind, "empty | random | room | maze")->required();
-  map_cmd->add_option("--width", map_options->params.width, "Columns (2..4096)")->required();
-  map_cmd->add_option("--height", map_options->params.height, "Rows (2..4096)")->required();
+  map_cmd->add_option("--width", map_options->params.width, "Columns (2..4096)")
+      ->required()
+      ->check(integerIn(2, 4096));
+  map_cmd->add_option("--height", map_options->params.height, "Rows (2..4096)")
+      ->required()
+      ->check(integerIn(2, 4096));
   map_cmd
       ->add_option("--obstacles", map_options->params.obstacles_pct,
                    "random: percentage of blocked cells (0..90)")
+      ->check(numberIn(0.0, 90.0))
       ->capture_default_str();
   map_cmd
       ->add_option("--room-size", map_options->params.room_size,
                    "room: inner side of a room in cells")
+      ->check(integerIn(1, 4096))
       ->capture_default_str();
   map_cmd
       ->add_option("--corridor-width", map_options->params.corridor_width,
                    "maze: corridor width in cells")
+      ->check(integerIn(1, 4096))
       ->capture_default_str();
-  map_cmd->add_option("--seed", map_options->params.seed, "Random seed")->capture_default_str();
+  map_cmd->add_option("--seed", map_options->params.seed, "Random seed")
+      ->check(nonNegativeInteger())
+      ->capture_default_str();
   map_cmd->add_option("--out", map_options->out, "Output .map file")->required();
 
   auto scen_options = std::make_shared<ScenOptions>();
   CLI::App* scen_cmd =
       generate->add_subcommand("scen", "Generate a .scen file of random agents for a .map");
   scen_cmd->add_option("--map", scen_options->map, "Input .map file")->required();
-  scen_cmd->add_option("--agents", scen_options->agents, "Number of agents (>= 1)")->required();
-  scen_cmd->add_option("--seed", scen_options->seed, "Random seed")->capture_default_str();
+  scen_cmd->add_option("--agents", scen_options->agents, "Number of agents (>= 1)")
+      ->required()
+      ->check(integerAtLeast(1));
+  scen_cmd->add_option("--seed", scen_options->seed, "Random seed")
+      ->check(nonNegativeInteger())
+      ->capture_default_str();
   scen_cmd->add_option("--out", scen_options->out, "Output .scen file")->required();
 
   Command command;

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
+#include "cli/number_checks.hpp"
 #include "cli/process_info.hpp"
 #include "envs/movingai.hpp"
 #include "envs/robot_body.hpp"
@@ -211,8 +212,9 @@ Command addRoadmapCommand(CLI::App& app) {
   map_opt->excludes(dir_opt);
   sub->add_option("-r,--resolution", o->resolutions,
                   "Lattice points per cell (repeatable with --maps-dir; default 1, or 1 2 4)")
-      ->check(CLI::Range(1, 64));
+      ->check(integerIn(1, 64));
   sub->add_option("--footprint", o->footprint, "Side of the square robot, in cells")
+      ->check(numberIn(0.0, 1.0, true))
       ->capture_default_str();
   sub->add_option("--checker", o->checker,
                   "Footprint clearance: exact (integer arithmetic) or fcl (the geometry module)")

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
+#include "cli/number_checks.hpp"
 #include "cli/problem_options.hpp"
 #include "cli/process_info.hpp"
 #include "envs/plan_io.hpp"
@@ -142,8 +143,10 @@ Command addSolveCommand(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("-p,--param", o->params, "Solver parameter KEY=VALUE (repeatable)");
   sub->add_option("-t,--time-limit", o->time_limit, "Seconds before giving up")
+      ->check(positiveSeconds(1e7))
       ->capture_default_str();
-  sub->add_option("--node-limit", o->node_limit, "High-level nodes before giving up (0: none)");
+  sub->add_option("--node-limit", o->node_limit, "High-level nodes before giving up (0: none)")
+      ->check(nonNegativeInteger());
   sub->add_option("-o,--plan-out", o->plan_out, "Write the plan (JSON) here");
   sub->add_flag("--json", o->json, "Print one JSON object");
   sub->add_flag("!--no-validate", o->validate, "Skip validating the solution");

@@ -1,5 +1,6 @@
 #include "cli/grid_options.hpp"
 
+#include "cli/number_checks.hpp"
 #include "mrmp/error.hpp"
 
 namespace mrmp::cli {
@@ -22,11 +23,12 @@ void addGridOptions(CLI::App& app, GridOptions& o) {
   app.add_option("-m,--map", o.map, "MovingAI .map file")->check(CLI::ExistingFile);
   app.add_option("-a,--scen", o.scen, "MovingAI .scen file (its first --agents lines)")
       ->check(CLI::ExistingFile);
-  app.add_option("-k,--agents", o.agents, "Number of agents")->check(CLI::PositiveNumber);
+  app.add_option("-k,--agents", o.agents, "Number of agents")->check(integerAtLeast(1));
   app.add_option("-r,--resolution", o.resolution, "Lattice points per cell")
-      ->check(CLI::Range(1, 64))
+      ->check(integerIn(1, 64))
       ->capture_default_str();
   app.add_option("--footprint", o.footprint, "Side of the square robot, in cells")
+      ->check(numberIn(0.0, 1.0, true))
       ->capture_default_str();
   app.add_option("--edge-check", o.edge_check, "Motion conflicts: midpoint or swept")
       ->check(CLI::IsMember({"midpoint", "swept"}))

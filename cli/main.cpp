@@ -28,6 +28,10 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
+  } catch (const CLI::ValidationError& e) {
+    // "--jobs: must be at least 1 (got 0)": the rule is in the message already.
+    std::cerr << "mrmp: error: " << e.what() << "\n";
+    return kExitBadInput;
   } catch (const CLI::ParseError& e) {
     std::cerr << "mrmp: error: " << e.what() << " (see --help)\n";
     return kExitBadInput;
