@@ -153,7 +153,12 @@ int run(const ExperimentOptions& o) {
   std::cout << (outcome.interrupted ? "interrupted" : "done") << ": " << p.series << " series, "
             << p.done << " instances run (" << p.solved << " solved, " << p.failed
             << " not solved), " << p.skipped << " already in the results, " << clock(p.elapsed_s)
-            << " elapsed\nresults: " << outcome.results_file << "\n";
+            << " elapsed\n";
+  if (p.capped > 0) {
+    std::cout << p.capped << " series stopped early: their scenario has fewer agents than the "
+              << "sweep asks for (see the notes)\n";
+  }
+  std::cout << "results: " << outcome.results_file << "\n";
   if (outcome.interrupted) {
     std::cout << "rerun the same command to resume\n";
     return kExitNotOk;

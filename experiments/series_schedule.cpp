@@ -106,6 +106,25 @@ std::vector<int> runnableCounts(const AgentSchedule& schedule, const SeriesOutco
   return out;
 }
 
+std::vector<int> countsBeyondScenario(const AgentSchedule& schedule, const SeriesOutcomes& outcomes,
+                                      int available) {
+  std::vector<int> out;
+  if (!schedule.until_failure) {
+    for (const int k : schedule.counts) {
+      if (k > available) out.push_back(k);
+    }
+    return out;
+  }
+  long long k = schedule.start;
+  for (; k <= available; k += schedule.step) {
+    if (schedule.max != 0 && k > schedule.max) return out;
+    const auto it = outcomes.find(int(k));
+    if (it == outcomes.end() || !it->second) return out;
+  }
+  if (schedule.max == 0 || k <= schedule.max) out.push_back(int(k));
+  return out;
+}
+
 bool seriesFinished(const AgentSchedule& schedule, const SeriesOutcomes& outcomes,
                     const std::set<int>& running, int available) {
   return running.empty() && runnableCounts(schedule, outcomes, running, available).empty();

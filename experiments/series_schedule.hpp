@@ -67,6 +67,13 @@ using SeriesOutcomes = std::map<int, bool>;
 std::vector<int> runnableCounts(const AgentSchedule& schedule, const SeriesOutcomes& outcomes,
                                 const std::set<int>& running, int available);
 
+/// The counts a series skips because its scenario has only `available` agents: the listed counts
+/// above it (explicit list), or the next count of start, start + step, ... (within max) once
+/// every count up to `available` solved (until_failure). Empty when the scenario is not what
+/// stops the series.
+std::vector<int> countsBeyondScenario(const AgentSchedule& schedule, const SeriesOutcomes& outcomes,
+                                      int available);
+
 /// Whether nothing more is to run in a series (no runnable count and none running).
 bool seriesFinished(const AgentSchedule& schedule, const SeriesOutcomes& outcomes,
                     const std::set<int>& running, int available);

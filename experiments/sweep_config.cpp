@@ -12,6 +12,7 @@
 #include <limits>
 #include <map>
 
+#include "envs/movingai.hpp"
 #include "mrmp/error.hpp"
 #include "solvers/solver_registry.hpp"
 
@@ -139,6 +140,21 @@ class Reader {
   const VariableLookup& vars_;
   std::set<std::string>& used_;
 };
+
+/// Why `name` cannot name a sweep's output folder (out/<name>), or empty when it can: letters,
+/// digits, '-', '_' and '.', not starting with '.' or '-', at most 100 characters. No '/', so no
+/// absolute path and no way out of the folder; no "..".
+std::string unsafeNameReason(const std::string& name) {
+  if (name.empty()) return "must not be empty";
+  if (name.size() > 100) return "is longer than 100 characters";
+  if (name[0] == '.' || name[0] == '-') return "must not start with '" + name.substr(0, 1) + "'";
+  for (const char c : name) {
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_' && c != '.') {
+      return "may hold only letters, digits, '-', '_' and '.' (it is used as a folder name)";
+    }
+  }
+  return {};
+}
 
 void readMaps(const Reader& r, const YAML::Node& node, SweepConfig& c) {
   std::map<std::string, std::string> by_name;
@@ -291,6 +307,8 @@ SweepConfig parseSweepConfig(const std::string& yaml, const std::string& source,
   for (const auto& [k, v] : top) {
     if (k == "name") {
       c.name = r.text(v, k);
+      const std::string why = unsafeNameReason(c.name);
+      if (!why.empty()) r.fail(v, k, "'" + c.name + "' " + why);
     } else if (k == "maps") {
       readMaps(r, v, c);
     } else if (k == "scenarios") {
@@ -332,6 +350,10 @@ SweepConfig parseSweepConfig(const std::string& yaml, const std::string& source,
       }
     }
   }
+  if (const std::string why = unsafeNameReason(c.name); !why.empty()) {
+    throw ParseError(source, 0,
+                     "name: the file name gives '" + c.name + "', which " + why + "; set 'name:'");
+  }
   for (const auto& map : c.maps) {
     const std::string name = fs::path(map).stem().string();
     for (const int id : c.scenario_ids) {
@@ -339,6 +361,9 @@ SweepConfig parseSweepConfig(const std::string& yaml, const std::string& source,
       if (!fs::is_regular_file(scen)) {
         r.fail(root["scenarios"], "scenarios", "missing scenario file " + scen);
       }
+      // Read now, so a malformed scenario or one made for another map stops the sweep before
+      // it starts rather than as an error row per instance.
+      checkScenarioMap(loadMovingAiScenario(scen), name);
     }
   }
   return c;

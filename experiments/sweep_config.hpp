@@ -64,8 +64,11 @@ VariableLookup environmentVariables();
 /// Parses `yaml` (the text of sweep file `source`). Relative paths resolve against `base_dir`.
 /// Strings in `maps` and `scenarios.dir` may use ${NAME} or ${NAME:-default}, expanded through
 /// `variables`. Checks everything up front: every map, scenario file, solver name and solver
-/// parameter must exist. Throws ParseError naming the file, line and key for any unknown key,
-/// missing key or bad value.
+/// parameter must exist, every scenario file must parse and name its map in every line
+/// (checkScenarioMap), and the name (`name:` or the file's stem) must be usable as a folder name:
+/// letters, digits, '-', '_', '.', not starting with '.' or '-' (no '/', "..", absolute paths).
+/// Throws ParseError naming the file, line and key for any unknown key, missing key or bad value
+/// (the scenario file and its line for a bad scenario).
 SweepConfig parseSweepConfig(const std::string& yaml, const std::string& source,
                              const std::string& base_dir, const VariableLookup& variables);
 

@@ -203,8 +203,24 @@ class SweepRun {
 
   void finish(SeriesState& st, std::size_t i) {
     st.finished = true;
+    if (st.loaded) noteScenarioLimit(st);
     release(*st.series);
     if (i == first_open_) ++first_open_;
+  }
+
+  /// Says so when a series ends because its scenario has fewer agents than the schedule asks.
+  void noteScenarioLimit(const SeriesState& st) {
+    const std::vector<int> beyond = countsBeyondScenario(config_.agents, st.outcomes, st.available);
+    if (beyond.empty()) return;
+    ++progress_.capped;
+    if (!options_.on_note) return;
+    const Series& s = *st.series;
+    std::string counts;
+    for (const int k : beyond) counts += (counts.empty() ? "" : ", ") + std::to_string(k);
+    options_.on_note(s.map_name + " r=" + std::to_string(s.resolution) + " scenario " +
+                     std::to_string(s.scenario) + " " + s.solver + " (" + s.params_text +
+                     "): not run with " + counts + " agents: " + s.scenario_file + " has only " +
+                     std::to_string(st.available));
   }
 
   /// Computes the goals' distance tables in the parent, so every child inherits them.

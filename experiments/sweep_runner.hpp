@@ -20,6 +20,9 @@ struct SweepProgress {
   std::size_t solved = 0;   ///< of which solved
   std::size_t failed = 0;   ///< of which not solved (any other status)
   std::size_t skipped = 0;  ///< instances of this shard found in results.csv at start
+  /// Series that stopped short of their agent counts because the scenario has fewer agents
+  /// (each also reported through on_note).
+  std::size_t capped = 0;
   std::size_t running = 0;  ///< instances running now
   std::size_t planned = 0;  ///< done + running + the instances known to be scheduled next
   double elapsed_s = 0.0;   ///< since the sweep started
@@ -38,7 +41,8 @@ struct SweepOptions {
   Provenance provenance;                    ///< recorded in every row
   /// Called after every change and at least every 250 ms.
   std::function<void(const SweepProgress&)> on_progress;
-  /// Called with a one-line note: an instance's error message, an invalid solution...
+  /// Called with a one-line note: an instance's error message, an invalid solution, a series
+  /// stopped by its scenario's agent count...
   std::function<void(const std::string&)> on_note;
 };
 

@@ -62,6 +62,21 @@ TEST(SeriesSchedule, ExplicitListRunsEveryCount) {
   EXPECT_FALSE(seriesFinished(s, {{4, false}, {8, false}}, {12}, kMany));
 }
 
+TEST(SeriesSchedule, CountsBeyondTheScenarioAreReported) {
+  // Every count up to the scenario's 10 agents solved: 12 is what the scenario cut off.
+  EXPECT_EQ(countsBeyondScenario(untilFailure(4, 4), {{4, true}, {8, true}}, 10),
+            (std::vector<int>{12}));
+  // A failure, or the sweep's own max, ended the series: not the scenario.
+  EXPECT_TRUE(countsBeyondScenario(untilFailure(4, 4), {{4, true}, {8, false}}, 10).empty());
+  EXPECT_TRUE(countsBeyondScenario(untilFailure(4, 4, 8), {{4, true}, {8, true}}, 10).empty());
+  EXPECT_EQ(countsBeyondScenario(untilFailure(4, 4, 12), {{4, true}, {8, true}}, 10),
+            (std::vector<int>{12}));
+  // A scenario smaller than the first count.
+  EXPECT_EQ(countsBeyondScenario(untilFailure(4, 4), {}, 3), (std::vector<int>{4}));
+  EXPECT_EQ(countsBeyondScenario(list({8, 4, 12, 20}), {}, 10), (std::vector<int>{12, 20}));
+  EXPECT_TRUE(countsBeyondScenario(list({8, 4}), {}, 10).empty());
+}
+
 SweepConfig config(int maps, int scenarios) {
   SweepConfig c;
   for (int m = 0; m < maps; ++m) c.maps.push_back("/data/m" + std::to_string(m) + ".map");

@@ -165,6 +165,49 @@ TEST_F(SweepConfigTest, EveryErrorNamesItsKey) {
   }
 }
 
+TEST_F(SweepConfigTest, NamesCannotLeaveTheOutputFolder) {
+  // `name` becomes out/<name>: "../../x" wrote results two folders above out/.
+  for (const char* name :
+       {"../../x", "..", "/tmp/x", "a/b", "\"x y\"", ".hidden", "-rf", "a\\\\b", "\"\""}) {
+    SCOPED_TRACE(name);
+    try {
+      parse(with("name", name));
+      ADD_FAILURE() << "no error";
+    } catch (const ParseError& e) {
+      EXPECT_EQ(e.file(), "sweep.yaml");
+      EXPECT_EQ(e.line(), 3);  // with() writes the keys sorted: agents, maps, name, ...
+      EXPECT_NE(std::string(e.what()).find("name: '"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_EQ(parse(with("name", "study-slice_2.v1")).name, "study-slice_2.v1");
+  // The default name is the file's stem: "...yaml" would give "..".
+  testing::spit(dir_ / "...yaml", with("scenarios", "{dir: ., ids: [1]}"));
+  try {
+    loadSweepConfig(dir_ / "...yaml", environmentVariables());
+    ADD_FAILURE() << "no error";
+  } catch (const ParseError& e) {
+    EXPECT_NE(std::string(e.what()).find("set 'name:'"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(SweepConfigTest, ScenariosMustNameTheirMap) {
+  // The second agent of a-6-6's scenario 1 claims to be on b-6-6 (same size).
+  const std::string scen = dir_ / "a-6-6-random-1.scen";
+  Scenario s = loadMovingAiScenario(scen);
+  s.entries[1].map = "b-6-6.map";
+  saveMovingAiScenario(s, scen);
+  try {
+    parse(with("name", "x"));
+    ADD_FAILURE() << "no error";
+  } catch (const ParseError& e) {
+    EXPECT_EQ(e.file(), scen);
+    EXPECT_EQ(e.line(), 3);
+    EXPECT_NE(std::string(e.what()).find("'b-6-6.map' does not match the map 'a-6-6'"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST_F(SweepConfigTest, YamlSyntaxErrorsNameTheLine) {
   try {
     parse("maps: [a\nresolutions: {\n");

@@ -138,6 +138,44 @@ TEST_F(SweepRunnerTest, UninterruptedRunFollowsTheProtocol) {
   EXPECT_EQ(outcomes(*dir_ / "whole/results.csv"), whole_);
 }
 
+TEST_F(SweepRunnerTest, SeriesStoppedByTheScenarioSizeAreNoted) {
+  // The scenarios have 8 agents: a series that solved 2, 4, 6 and 8 would go on to 10.
+  const std::string log = testing::slurp(*dir_ / "whole.log");
+  EXPECT_NE(log.find("note: empty-10-10 r=1 scenario 1 cbs (ll_max_expansions=0;"),
+            std::string::npos)
+      << log;
+  EXPECT_NE(log.find("): not run with 10 agents: " + (*dir_ / "empty-10-10-random-1.scen") +
+                     " has only 8\n"),
+            std::string::npos)
+      << log;
+  EXPECT_NE(log.find(" series stopped early: their scenario has fewer agents"), std::string::npos)
+      << log;
+}
+
+TEST(SweepRunner, ListedCountsAboveTheScenarioAreNotedAndCounted) {
+  const ScratchDir dir("beyond");
+  MapGenParams p;
+  p.width = 6;
+  p.height = 6;
+  testing::writeMap(dir.path(), "empty-6-6", p, 1, 3);
+  testing::spit(dir / "beyond.yaml",
+                "maps: [.]\nscenarios: {dir: ., ids: [1]}\nresolutions: [1]\n"
+                "solvers: [cbs]\nagents: [2, 5, 9]\ntime_limit: 10\n");
+  const SweepConfig config = loadSweepConfig(dir / "beyond.yaml", environmentVariables());
+  SweepOptions options;
+  options.out_dir = dir / "out";
+  std::vector<std::string> notes;
+  options.on_note = [&](const std::string& n) { notes.push_back(n); };
+  const SweepOutcome out = runSweep(config, options);
+  EXPECT_EQ(out.progress.done, 1u);  // 2 agents; 5 and 9 are beyond the scenario's 3
+  EXPECT_EQ(out.progress.capped, 1u);
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_NE(notes[0].find("not run with 5, 9 agents: " + (dir / "empty-6-6-random-1.scen") +
+                          " has only 3"),
+            std::string::npos)
+      << notes[0];
+}
+
 TEST_F(SweepRunnerTest, ResumesAfterSigkillWithoutDuplicateOrPartialRows) {
   const int before = interruptAndResume("killed", SIGKILL, 20);
   EXPECT_LT(before, int(whole_.size()));
