@@ -44,6 +44,7 @@ add_subdirectory(robots)
 add_subdirectory(roadmaps)
 add_subdirectory(envs)
 add_subdirectory(solvers)
+add_subdirectory(analysis)
 add_subdirectory(experiments)
 add_subdirectory(cli)
 

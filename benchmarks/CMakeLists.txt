@@ -10,3 +10,8 @@ target_compile_definitions(study_sample PRIVATE MRMP_SOURCE_DIR="${PROJECT_SOURC
 add_executable(micro_benchmarks micro.cpp)
 target_link_libraries(micro_benchmarks PRIVATE mrmp::envs mrmp::solvers benchmark::benchmark
                                                mrmp::warnings)
+
+# build/benchmarks/betweenness_bench [--maps DIR]   (BC speed targets; needs the study's maps)
+add_executable(betweenness_bench betweenness.cpp)
+target_link_libraries(betweenness_bench PRIVATE mrmp::analysis mrmp::envs mrmp::warnings)
+target_compile_definitions(betweenness_bench PRIVATE MRMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

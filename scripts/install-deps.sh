@@ -7,6 +7,7 @@ packages=(
   libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libfcl-dev libccd-dev libeigen3-dev libassimp-dev liburdfdom-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libboost-graph-dev
   nlohmann-json3-dev libcli11-dev libyaml-cpp-dev
   python3-matplotlib
   slurm-wlm munge

@@ -1,0 +1,4 @@
+mrmp_add_library(analysis
+  SOURCES betweenness.cpp
+  DEPS mrmp::core
+  PRIVATE_DEPS Threads::Threads)
