@@ -21,8 +21,19 @@ namespace mrmp {
 /// comes out in metres, but their `<up_axis>` is ignored: the coordinates are used as written,
 /// as URDF tools expect (assimp would otherwise rotate Z_UP files to its Y-up convention).
 ///
-/// Throws ParseError(path, 0, ...) when the file is missing or unreadable (with assimp's
-/// message) or holds no triangle ("no triangles").
+/// The data is checked before assimp's post-processing can hide a problem (its vertex joining
+/// merges a NaN vertex with others): every face index must be in range and every vertex a face
+/// uses finite; afterwards the merged mesh must pass checkMesh (vertices within kMaxCoordinate
+/// after the node transforms, at least one triangle of non-zero area; isolated degenerate
+/// triangles are kept, see TriangleMesh). OBJ files are also checked as written, since assimp
+/// reads coordinates as 32-bit floats (1e300 becomes inf): each `v` line needs three finite
+/// numbers within kMaxCoordinate and each `f` index must name an existing vertex; these errors
+/// carry the line and number vertices and faces as the file does.
+///
+/// Throws ParseError(path, line, ...) naming the vertex or face (e.g. "box.obj:3: vertex 3 has a
+/// non-finite coordinate (nan)"), or ParseError(path, 0, ...) when the file is missing or
+/// unreadable (with assimp's message) or holds no triangle ("no triangles"). Never returns a
+/// mesh that FCL cannot use.
 std::shared_ptr<const TriangleMesh> loadMesh(const std::string& path);
 
 }  // namespace mrmp

@@ -66,6 +66,7 @@ ObstacleSet& ObstacleSet::operator=(ObstacleSet&&) noexcept = default;
 
 void ObstacleSet::add(const Shape& shape, const Eigen::Isometry3d& pose) {
   if (data_->frozen) throw std::logic_error("ObstacleSet: obstacles added after the first query");
+  checkShape(shape, pose);
   auto geometry = detail::makeFclGeometry(shape, 0.0);
   auto object =
       std::make_unique<fcl::CollisionObjectd>(geometry, fcl::Transform3d(pose * shape.origin));

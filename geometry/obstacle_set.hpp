@@ -24,7 +24,9 @@ class ObstacleSet {
   ObstacleSet(ObstacleSet&&) noexcept;
   ObstacleSet& operator=(ObstacleSet&&) noexcept;
 
-  /// Adds `shape` (its origin is composed with `pose`) as an obstacle.
+  /// Adds `shape` (its origin is composed with `pose`) as an obstacle. Throws
+  /// std::invalid_argument when checkShape(shape, pose) rejects it, so that no obstacle is
+  /// silently left out of the queries.
   void add(const Shape& shape, const Eigen::Isometry3d& pose = Eigen::Isometry3d::Identity());
   /// Number of obstacles.
   std::size_t size() const noexcept;

@@ -1,6 +1,7 @@
 #include "geometry/rigid_body.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 
@@ -10,6 +11,10 @@ namespace mrmp {
 namespace detail {
 
 std::shared_ptr<fcl::CollisionGeometryd> makeFclGeometry(const Shape& shape, double offset) {
+  // Non-finite or huge values make FCL's bounding volumes NaN or inf (Eigen's "too many
+  // iterations in Jacobi transform" on stderr), after which the shape is never hit.
+  checkShape(shape);
+  if (!std::isfinite(offset)) throw std::invalid_argument("collision offset is not finite");
   switch (shape.kind) {
     case ShapeKind::Box: {
       const Eigen::Vector3d s = shape.size + Eigen::Vector3d::Constant(2 * offset);
@@ -35,9 +40,12 @@ std::shared_ptr<fcl::CollisionGeometryd> makeFclGeometry(const Shape& shape, dou
       std::vector<fcl::Triangle> tris;
       tris.reserve(shape.mesh->triangles.size());
       for (const auto& t : shape.mesh->triangles) tris.emplace_back(t[0], t[1], t[2]);
-      model->beginModel(static_cast<int>(tris.size()), static_cast<int>(points.size()));
-      model->addSubModel(points, tris);
-      model->endModel();
+      // FCL reports misuse by return code (and a message on stderr); none is expected here.
+      if (model->beginModel(static_cast<int>(tris.size()), static_cast<int>(points.size())) !=
+              fcl::BVH_OK ||
+          model->addSubModel(points, tris) != fcl::BVH_OK || model->endModel() != fcl::BVH_OK) {
+        throw std::invalid_argument("FCL could not build the mesh's bounding volume hierarchy");
+      }
       model->computeLocalAABB();
       return model;
     }

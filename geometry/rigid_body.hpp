@@ -23,8 +23,8 @@ struct RigidBodyData;
 /// Queries are const and thread-safe.
 class RigidBody {
  public:
-  /// Prepares `shapes` (at least one). Throws std::invalid_argument for an empty list or a
-  /// primitive that the offset would make empty.
+  /// Prepares `shapes` (at least one). Throws std::invalid_argument for an empty list, a shape
+  /// that checkShape rejects or a primitive that the offset would make empty.
   explicit RigidBody(std::vector<Shape> shapes, double offset = 0.0);
   ~RigidBody();
   RigidBody(RigidBody&&) noexcept;

@@ -1,12 +1,17 @@
 #include "geometry/mesh_loader.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <random>
+#include <stdexcept>
 #include <string>
 
 #include <gtest/gtest.h>
 
+#include "geometry/obstacle_set.hpp"
+#include "geometry/rigid_body.hpp"
 #include "mrmp/error.hpp"
 
 namespace fs = std::filesystem;
@@ -146,6 +151,184 @@ TEST_F(MeshLoaderTest, UnreadableOrEmptyMeshesAreParseErrors) {
   } catch (const mrmp::ParseError& e) {
     EXPECT_NE(std::string(e.what()).find("no triangles"), std::string::npos) << e.what();
   }
+}
+
+// The ParseError that loading `path` throws (fails the test when there is none).
+mrmp::ParseError loadError(const std::string& path) {
+  try {
+    mrmp::loadMesh(path);
+  } catch (const mrmp::ParseError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "expected a ParseError for " << path;
+  return mrmp::ParseError(path, 0, "none");
+}
+
+// One line, naming the file and `part`.
+void expectMessage(const mrmp::ParseError& e, const std::string& path, const std::string& part) {
+  const std::string message = e.what();
+  EXPECT_EQ(e.file(), path);
+  EXPECT_NE(message.find(path), std::string::npos) << message;
+  EXPECT_NE(message.find(part), std::string::npos) << message;
+  EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+}
+
+constexpr char kTriangle[] = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+
+TEST_F(MeshLoaderTest, NonFiniteObjVertexNamesTheVertexAndLine) {
+  // assimp reads "nan" as NaN and then joins the NaN vertex with its neighbours; the mesh would
+  // reach FCL with NaN bounds and collide with nothing.
+  for (const char* value : {"nan", "-nan", "NaN", "inf", "-inf"}) {
+    SCOPED_TRACE(value);
+    const std::string path =
+        write("bad.obj", "v 0 0 0\nv 1 0 0\nv " + std::string(value) + " 1 0\nf 1 2 3\n");
+    const mrmp::ParseError e = loadError(path);
+    EXPECT_EQ(e.line(), 3);
+    expectMessage(e, path, "vertex 3 has a non-finite coordinate (" + std::string(value) + ")");
+  }
+}
+
+TEST_F(MeshLoaderTest, HugeObjCoordinatesAreRejectedAsWritten) {
+  // 1e300 becomes inf in assimp's 32-bit floats; 1e400 overflows a double.
+  for (const char* value : {"1e300", "-1e300", "1e400", "2e6"}) {
+    SCOPED_TRACE(value);
+    const std::string path =
+        write("far.obj", "v 0 0 0\nv " + std::string(value) + " 0 0\nv 0 1 0\nf 1 2 3\n");
+    const mrmp::ParseError e = loadError(path);
+    EXPECT_EQ(e.line(), 2);
+    expectMessage(e, path, "vertex 2 coordinate " + std::string(value) + " lies beyond");
+  }
+  // Within the bound, and tiny values, are fine.
+  EXPECT_EQ(mrmp::loadMesh(write("ok.obj", "v 0 0 0\nv 1e5 1e-400 0\nv 0 1 0\nf 1 2 3\n"))
+                ->triangles.size(),
+            1u);
+}
+
+TEST_F(MeshLoaderTest, MalformedObjNumbersAreRejected) {
+  const std::string path = write("abc.obj", "v 0 0 0\nv abc 0 0\nv 0 1 0\nf 1 2 3\n");
+  const mrmp::ParseError e = loadError(path);
+  EXPECT_EQ(e.line(), 2);
+  expectMessage(e, path, "vertex 2 coordinate 'abc' is not a number");
+  const std::string short_line = write("short.obj", "v 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  expectMessage(loadError(short_line), short_line, "vertex 1 has fewer than 3 coordinates");
+}
+
+TEST_F(MeshLoaderTest, ObjFaceIndexOutOfRangeNamesTheFace) {
+  const std::string path = write("index.obj", std::string(kTriangle) + "f 1 2 3\nf 1 2 99\n");
+  const mrmp::ParseError e = loadError(path);
+  EXPECT_EQ(e.line(), 5);
+  expectMessage(e, path, "face 2 refers to vertex 99, but the file has 3 vertices");
+  const std::string zero = write("zero.obj", std::string(kTriangle) + "f 0 1 2\n");
+  expectMessage(loadError(zero), zero, "face 1: vertex index 0");
+  const std::string negative = write("negative.obj", std::string(kTriangle) + "f -1 -2 -4\n");
+  expectMessage(loadError(negative), negative, "face 1 refers to vertex -4");
+  // Relative indices and v/vt/vn forms are accepted.
+  EXPECT_EQ(mrmp::loadMesh(write("rel.obj", std::string(kTriangle) + "vt 0 0\nf -3/1 -2/1 -1/1\n"))
+                ->triangles.size(),
+            1u);
+}
+
+TEST_F(MeshLoaderTest, NonFiniteStlVertexNamesTheFacet) {
+  const std::string facet_ok =
+      "facet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\n"
+      "endfacet\n";
+  for (const char* value : {"nan", "1e300"}) {
+    SCOPED_TRACE(value);
+    const std::string path =
+        write("bad.stl", "solid t\n" + facet_ok + "facet normal 0 0 1\nouter loop\nvertex 0 0 0\n" +
+                             "vertex " + value + " 0 0\nvertex 0 1 0\nendloop\nendfacet\n" +
+                             "endsolid t\n");
+    expectMessage(loadError(path), path, "face 2 has a vertex with a non-finite coordinate");
+  }
+}
+
+TEST_F(MeshLoaderTest, AllDegenerateMeshIsRejected) {
+  // Collinear corners, and a repeated corner: the mesh bounds no area.
+  const std::string path =
+      write("line.obj", "v 0 0 0\nv 1 1 1\nv 2 2 2\nv 0 1 0\nf 1 2 3\nf 1 1 4\n");
+  expectMessage(loadError(path), path, "every triangle of the mesh is degenerate");
+  // One degenerate triangle among proper ones is kept.
+  const auto mesh =
+      mrmp::loadMesh(write("sliver.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 2 0 0\nf 1 2 3\nf 1 2 4\n"));
+  EXPECT_EQ(mesh->triangles.size(), 2u);
+}
+
+TEST_F(MeshLoaderTest, EmptyMeshesNameTheFile) {
+  for (const char* text : {"", "# nothing\n", "v 0 0 0\nv 1 0 0\nv 0 1 0\n"}) {
+    SCOPED_TRACE(text);
+    const std::string path = write("empty.obj", text);
+    try {
+      mrmp::loadMesh(path);
+      FAIL() << "expected a ParseError";
+    } catch (const mrmp::ParseError& e) {
+      EXPECT_EQ(e.file(), path);
+      EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(CheckMeshTest, RejectsWhatFclCannotUse) {
+  auto expectInvalid = [](const mrmp::TriangleMesh& mesh, const std::string& part) {
+    try {
+      mrmp::checkMesh(mesh);
+      ADD_FAILURE() << "expected std::invalid_argument naming " << part;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+    }
+  };
+  mrmp::TriangleMesh mesh;
+  mesh.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  mesh.triangles = {{0, 1, 2}};
+  EXPECT_NO_THROW(mrmp::checkMesh(mesh));
+  expectInvalid(mrmp::TriangleMesh{}, "no triangles");
+  mrmp::TriangleMesh bad = mesh;
+  bad.triangles.push_back({0, 1, 3});
+  expectInvalid(bad, "triangle 2 refers to vertex 4, but the mesh has 3 vertices");
+  bad = mesh;
+  bad.triangles.push_back({-1, 1, 2});
+  expectInvalid(bad, "triangle 2 refers to vertex 0");
+  bad = mesh;
+  bad.vertices[1].y() = std::nan("");
+  expectInvalid(bad, "vertex 2 has a non-finite coordinate");
+  bad = mesh;
+  bad.vertices[2].z() = 1e300;
+  expectInvalid(bad, "vertex 3 at (0, 1, 1e+300) lies beyond the coordinate bound");
+  // Every shape made from a bad mesh, or placed or scaled out of bounds, is rejected.
+  bad = mesh;
+  bad.vertices[0].x() = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(mrmp::Shape::meshShape(std::make_shared<mrmp::TriangleMesh>(bad)),
+               std::invalid_argument);
+  const auto good = std::make_shared<const mrmp::TriangleMesh>(mesh);
+  EXPECT_THROW(mrmp::Shape::meshShape(good, Eigen::Vector3d(1, std::nan(""), 1)),
+               std::invalid_argument);
+  EXPECT_THROW(mrmp::Shape::meshShape(good, Eigen::Vector3d(1, 1e300, 1)), std::invalid_argument);
+  Eigen::Isometry3d far = Eigen::Isometry3d::Identity();
+  far.translate(Eigen::Vector3d(1e300, 0, 0));
+  EXPECT_THROW(mrmp::Shape::meshShape(good, Eigen::Vector3d::Ones(), far), std::invalid_argument);
+  EXPECT_THROW(mrmp::checkShape(mrmp::Shape::meshShape(good), far), std::invalid_argument);
+}
+
+TEST(CheckShapeTest, PrimitivesNeedFinitePositiveSizesAndFinitePoses) {
+  const double nan = std::nan("");
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(mrmp::Shape::box(1, nan, 1), std::invalid_argument);
+  EXPECT_THROW(mrmp::Shape::box(1, inf, 1), std::invalid_argument);
+  EXPECT_THROW(mrmp::Shape::box(1, -1, 1), std::invalid_argument);
+  EXPECT_THROW(mrmp::Shape::box(1, 1e300, 1), std::invalid_argument);
+  EXPECT_THROW(mrmp::Shape::sphere(inf), std::invalid_argument);
+  EXPECT_THROW(mrmp::Shape::cylinder(1, nan), std::invalid_argument);
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation().x() = nan;
+  EXPECT_THROW(mrmp::Shape::sphere(1, pose), std::invalid_argument);
+  EXPECT_THROW(mrmp::checkShape(mrmp::Shape::sphere(1), pose), std::invalid_argument);
+  // A shape built by hand is checked when FCL geometry is made from it.
+  mrmp::Shape by_hand;
+  by_hand.size = {1, nan, 1};
+  EXPECT_THROW(mrmp::RigidBody({by_hand}), std::invalid_argument);
+  mrmp::ObstacleSet set;
+  EXPECT_THROW(set.add(by_hand), std::invalid_argument);
+  EXPECT_THROW(set.add(mrmp::Shape::box(1, 1, 1), pose), std::invalid_argument);
+  EXPECT_EQ(set.size(), 0u);
 }
 
 }  // namespace
