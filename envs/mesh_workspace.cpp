@@ -1,9 +1,12 @@
 #include "envs/mesh_workspace.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <memory>
+#include <sstream>
 #include <stdexcept>
+#include <string>
 
 #include "geometry/mesh_loader.hpp"
 #include "mrmp/error.hpp"
@@ -11,17 +14,25 @@
 namespace mrmp {
 namespace {
 
+std::string format(double x) {
+  std::ostringstream out;
+  out << x;
+  return out.str();
+}
+
 void checkBounds(const WorkspaceBounds& b) {
   const bool finite = std::isfinite(b.min_x) && std::isfinite(b.min_y) && std::isfinite(b.max_x) &&
                       std::isfinite(b.max_y);
-  if (!finite || !(b.min_x < b.max_x) || !(b.min_y < b.max_y)) {
-    throw InputError("workspace bounds must be finite with min < max, got [" +
-                     std::to_string(b.min_x) + ", " + std::to_string(b.max_x) + "] x [" +
-                     std::to_string(b.min_y) + ", " + std::to_string(b.max_y) + "]");
+  const bool bounded = std::max({std::abs(b.min_x), std::abs(b.min_y), std::abs(b.max_x),
+                                 std::abs(b.max_y)}) <= kMaxCoordinate;
+  if (!finite || !bounded || !(b.min_x < b.max_x) || !(b.min_y < b.max_y)) {
+    throw InputError("workspace bounds must be finite, within the coordinate bound " +
+                     format(kMaxCoordinate) + " and min < max, got [" + format(b.min_x) + ", " +
+                     format(b.max_x) + "] x [" + format(b.min_y) + ", " + format(b.max_y) + "]");
   }
-  if (b.walls && !(b.wall_thickness > 0 && std::isfinite(b.wall_thickness))) {
-    throw InputError("workspace wall thickness must be positive, got " +
-                     std::to_string(b.wall_thickness));
+  if (b.walls && !(b.wall_thickness > 0 && b.wall_thickness <= kMaxCoordinate)) {
+    throw InputError("workspace wall thickness must be positive and at most " +
+                     format(kMaxCoordinate) + ", got " + format(b.wall_thickness));
   }
 }
 
@@ -58,9 +69,17 @@ Workspace meshWorkspace(const std::vector<MeshObstacle>& obstacles, const Worksp
     if (!obstacle.scale.allFinite() || (obstacle.scale.array() == 0.0).any()) {
       throw InputError("mesh obstacle " + obstacle.file + ": scale must be finite and non-zero");
     }
+    if (!obstacle.pose.matrix().allFinite()) {
+      throw InputError("mesh obstacle " + obstacle.file + ": pose must be finite");
+    }
     auto it = meshes.find(obstacle.file);
     if (it == meshes.end()) it = meshes.emplace(obstacle.file, loadMesh(obstacle.file)).first;
-    set->add(Shape::meshShape(it->second, obstacle.scale), obstacle.pose);
+    try {
+      // Rejects vertices that the pose and scale move beyond kMaxCoordinate.
+      set->add(Shape::meshShape(it->second, obstacle.scale), obstacle.pose);
+    } catch (const std::invalid_argument& e) {
+      throw InputError("mesh obstacle " + obstacle.file + ": " + e.what());
+    }
   }
   return finish(std::move(set), bounds);
 }
@@ -69,11 +88,13 @@ Workspace boxWorkspace(const std::vector<std::pair<Eigen::Vector3d, Eigen::Isome
                        const WorkspaceBounds& bounds) {
   checkBounds(bounds);
   auto set = std::make_shared<ObstacleSet>();
-  for (const auto& [size, pose] : boxes) {
-    if (!(size.array() > 0).all() || !size.allFinite()) {
-      throw InputError("box sides must be positive");
+  for (std::size_t i = 0; i < boxes.size(); ++i) {
+    const auto& [size, pose] = boxes[i];
+    try {
+      set->add(Shape::box(size.x(), size.y(), size.z()), pose);
+    } catch (const std::invalid_argument& e) {
+      throw InputError("box obstacle " + std::to_string(i + 1) + ": " + e.what());
     }
-    set->add(Shape::box(size.x(), size.y(), size.z()), pose);
   }
   return finish(std::move(set), bounds);
 }

@@ -37,14 +37,19 @@ struct WorkspaceBounds {
 inline constexpr double kWallHeight = 10.0;
 
 /// A workspace of mesh obstacles within `bounds`. Each mesh is loaded once per distinct file.
-/// Throws InputError for bounds that are not finite or empty (min >= max) or a wall thickness
-/// that is not positive when walls are wanted or a zero scale, and ParseError for a mesh that
-/// cannot be loaded. Relative file names are relative to the current folder.
+/// Throws InputError for bounds that are not finite, beyond kMaxCoordinate or empty (min >=
+/// max), a wall thickness that is not positive (or beyond kMaxCoordinate) when walls are wanted,
+/// a scale that is not finite and non-zero, a pose that is not finite, or a pose and scale that
+/// move a vertex beyond kMaxCoordinate (each naming the mesh file); and ParseError for a mesh
+/// that cannot be loaded or that loadMesh rejects (non-finite or out-of-range vertices, bad
+/// face indices, no triangle of non-zero area...). Every obstacle given is in the workspace:
+/// none is ever left out. Relative file names are relative to the current folder.
 Workspace meshWorkspace(const std::vector<MeshObstacle>& obstacles, const WorkspaceBounds& bounds);
 
 /// A workspace of box obstacles within `bounds`: each entry is a box's full side lengths and
 /// its pose (the box is centred on the pose's origin). Throws InputError for bad bounds (as
-/// meshWorkspace) or a box side that is not positive.
+/// meshWorkspace), a box side that is not finite and positive, or a pose that is not finite or
+/// beyond kMaxCoordinate (naming the box by its 1-based position).
 Workspace boxWorkspace(const std::vector<std::pair<Eigen::Vector3d, Eigen::Isometry3d>>& boxes,
                        const WorkspaceBounds& bounds);
 
