@@ -40,11 +40,23 @@ RobotModel loadUrdf(const std::string& path, const UrdfOptions& options = {});
 /// (fixed, revolute, continuous, prismatic...) at zero; each shape's origin is its link's pose
 /// composed with the `<collision>` origin. `<visual>` elements are ignored and not checked.
 ///
+/// Every `<collision>` element is checked before urdfdom reads it, since urdfdom drops all of a
+/// link's collision elements when one is malformed and only logs why: `<origin>` xyz and rpy
+/// (three finite numbers each, when given), box size (three positive numbers), sphere radius,
+/// cylinder radius and length (positive), mesh filename (present) and scale (three finite
+/// non-zero numbers, when given). Numbers are parsed strictly: the whole value, finite. After
+/// urdfdom has parsed, each link must still have every `<collision>` element the text declares,
+/// and every shape, placed in the root frame, must pass checkShape (coordinates within
+/// kMaxCoordinate).
+///
 /// Throws ParseError naming `source_name` (with the line when known) for malformed XML or a
-/// description urdfdom rejects ("malformed URDF"), unsupported geometry, a package or mesh
-/// file that cannot be found or read (naming the link and the resolved path), invalid sizes
-/// and a robot without any collision geometry. urdfdom reports why it rejects a description
-/// through its console_bridge log, which this function leaves as configured.
+/// description urdfdom rejects ("malformed URDF"), a malformed or missing number, unsupported
+/// geometry, a package or mesh file that cannot be found or read or that loadMesh rejects
+/// (naming the link and the resolved path), invalid sizes and a robot without any collision
+/// geometry; errors about a collision element name the link and the element's line. What
+/// urdfdom logs through console_bridge during the parse is captured (not printed) and, when
+/// the parse fails, folded into the message; its errors fail the parse even when it returns a
+/// model. Other threads' console_bridge messages are passed to the handler that was installed.
 RobotModel parseUrdf(const std::string& xml, const std::string& source_name,
                      const std::string& base_dir, const UrdfOptions& options = {});
 

@@ -1,1 +1,2 @@
-mrmp_add_test(robots_urdf_robot_test SOURCES urdf_robot_test.cpp LIBS mrmp::robots)
+mrmp_add_test(robots_urdf_robot_test SOURCES urdf_robot_test.cpp
+  LIBS mrmp::robots console_bridge::console_bridge)

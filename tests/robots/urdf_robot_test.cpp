@@ -5,7 +5,9 @@
 #include <fstream>
 #include <random>
 #include <string>
+#include <vector>
 
+#include <console_bridge/console.h>
 #include <gtest/gtest.h>
 
 #include "geometry/rigid_body.hpp"
@@ -298,6 +300,159 @@ TEST(UrdfErrorsTest, NoCollisionGeometry) {
   const std::string message =
       parseErrorOf([&] { mrmp::parseUrdf(xml, "ghost.urdf", ""); }, "ghost.urdf");
   EXPECT_TRUE(contains(message, "no collision geometry")) << message;
+}
+
+// A robot of two links; `arm_collision` is the arm's collision element, on line 6.
+std::string twoLinks(const std::string& arm_collision, const std::string& joint_origin = "") {
+  return "<robot name=\"r\">\n"
+         "<link name=\"base\">\n"
+         "<collision><geometry><box size=\"1 1 1\"/></geometry></collision>\n"
+         "</link>\n"
+         "<link name=\"arm\">\n" +
+         arm_collision +
+         "\n"
+         "</link>\n"
+         "<joint name=\"j\" type=\"fixed\"><parent link=\"base\"/><child link=\"arm\"/>" +
+         joint_origin + "</joint>\n</robot>\n";
+}
+
+// Parses `xml` as "bad.urdf", expecting a ParseError on `line` that names the arm, and nothing
+// printed on stderr (urdfdom's console messages are captured).
+std::string expectArmError(const std::string& xml, int line) {
+  ::testing::internal::CaptureStderr();
+  std::string message;
+  try {
+    mrmp::parseUrdf(xml, "bad.urdf", "");
+    ADD_FAILURE() << "expected a ParseError for\n" << xml;
+  } catch (const mrmp::ParseError& e) {
+    message = e.what();
+    EXPECT_EQ(e.file(), "bad.urdf");
+    EXPECT_EQ(e.line(), line) << message;
+  }
+  const std::string printed = ::testing::internal::GetCapturedStderr();
+  EXPECT_EQ(printed, "");
+  EXPECT_TRUE(contains(message, "bad.urdf:" + std::to_string(line) + ": ")) << message;
+  EXPECT_TRUE(contains(message, "link 'arm'")) << message;
+  EXPECT_FALSE(contains(message, "\n")) << message;
+  return message;
+}
+
+TEST(UrdfErrorsTest, MalformedNumbersNameTheFileLinkAndLine) {
+  // urdfdom drops every collision element of a link with a malformed number and returns the
+  // rest of the robot: it used to be planned without its arm.
+  struct Case {
+    std::string collision;
+    std::string expected;
+  };
+  const std::vector<Case> cases = {
+      {R"(<collision><geometry><box size="abc"/></geometry></collision>)",
+       "<box> size=\"abc\": 'abc' is not a number"},
+      {R"(<collision><geometry><box size="1 -1 1"/></geometry></collision>)",
+       "<box> size=\"1 -1 1\": must be positive"},
+      {R"(<collision><geometry><box size="1 1"/></geometry></collision>)",
+       "expected 3 numbers, got 2"},
+      {R"(<collision><geometry><box/></geometry></collision>)", "<box> size is missing"},
+      {R"(<collision><geometry><sphere radius="nan"/></geometry></collision>)",
+       "<sphere> radius=\"nan\": 'nan' is not finite"},
+      {R"(<collision><geometry><sphere radius="1abc"/></geometry></collision>)",
+       "'1abc' is not a number"},
+      {R"(<collision><geometry><cylinder radius="0.1" length="inf"/></geometry></collision>)",
+       "<cylinder> length=\"inf\": 'inf' is not finite"},
+      {R"(<collision><geometry><cylinder radius="0.1"/></geometry></collision>)",
+       "<cylinder> length is missing"},
+      {R"(<collision><origin xyz="1 2"/><geometry><box size="1 1 1"/></geometry></collision>)",
+       "<origin> xyz=\"1 2\": expected 3 numbers, got 2"},
+      {R"(<collision><origin rpy="a b c"/><geometry><box size="1 1 1"/></geometry></collision>)",
+       "<origin> rpy=\"a b c\": 'a' is not a number"},
+      {R"(<collision><geometry><mesh filename="w.stl" scale="nan 1 1"/></geometry></collision>)",
+       "<mesh> scale=\"nan 1 1\": 'nan' is not finite"},
+      {R"(<collision><geometry><mesh filename="w.stl" scale="0 1 1"/></geometry></collision>)",
+       "<mesh> scale=\"0 1 1\": must be non-zero"},
+      {R"(<collision><geometry><mesh/></geometry></collision>)", "<mesh> filename is missing"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.collision);
+    const std::string message = expectArmError(twoLinks(c.collision), 6);
+    EXPECT_TRUE(contains(message, c.expected)) << message;
+  }
+  // A bad element next to a good one in the same link: urdfdom would drop both.
+  const std::string message =
+      expectArmError(twoLinks("<collision><geometry><sphere radius=\"0.2\"/></geometry></collision>"
+                              "<collision><geometry><box size=\"abc\"/></geometry></collision>"),
+                     6);
+  EXPECT_TRUE(contains(message, "'abc' is not a number")) << message;
+}
+
+TEST(UrdfErrorsTest, GeometryPlacedOutOfBoundsNamesTheLink) {
+  // A joint far out puts the arm's box beyond the coordinate bound.
+  const std::string message =
+      expectArmError(twoLinks("<collision><geometry><box size=\"1 1 1\"/></geometry></collision>",
+                              "<origin xyz=\"1e300 0 0\"/>"),
+                     6);
+  EXPECT_TRUE(contains(message, "beyond the coordinate bound")) << message;
+}
+
+TEST(UrdfErrorsTest, ElementsUrdfdomRejectsFailWithItsReasonsOnOneLine) {
+  // urdfdom rejects the joint; its log is folded into the message instead of printed.
+  const std::string xml = R"(<robot name="r">
+  <link name="a"><collision><geometry><box size="1 1 1"/></geometry></collision></link>
+  <link name="b"><collision><geometry><box size="1 1 1"/></geometry></collision></link>
+  <joint name="j" type="fixed"><parent link="a"/><child link="b"/><origin xyz="nan 0 0"/></joint>
+</robot>)";
+  ::testing::internal::CaptureStderr();
+  const std::string message =
+      parseErrorOf([&] { mrmp::parseUrdf(xml, "joint.urdf", ""); }, "joint.urdf");
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
+  EXPECT_TRUE(contains(message, "malformed URDF: rejected by urdfdom: ")) << message;
+  EXPECT_TRUE(contains(message, "nan")) << message;
+  EXPECT_FALSE(contains(message, "\n")) << message;
+}
+
+// Records what console_bridge passes to it.
+class RecordingHandler : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel, const char*, int) override {
+    messages.push_back(text);
+  }
+  std::vector<std::string> messages;
+};
+
+TEST(UrdfErrorsTest, ConsoleBridgeHandlerIsRestoredAfterAParse) {
+  RecordingHandler recorder;
+  console_bridge::useOutputHandler(&recorder);
+  EXPECT_THROW(mrmp::parseUrdf(twoLinks("<collision><geometry><box size=\"abc\"/></geometry>"
+                                        "</collision>"),
+                               "bad.urdf", ""),
+               mrmp::ParseError);
+  const std::string xml = R"(<robot name="r">
+  <link name="a"><collision><geometry><box size="1 1 1"/></geometry></collision></link>
+  <joint name="j" type="fixed"><parent link="a"/><child link="missing"/></joint>
+</robot>)";
+  EXPECT_THROW(mrmp::parseUrdf(xml, "bad.urdf", ""), mrmp::ParseError);
+  EXPECT_TRUE(recorder.messages.empty());
+  EXPECT_EQ(console_bridge::getOutputHandler(), &recorder);
+  CONSOLE_BRIDGE_logError("after the parse");
+  ASSERT_EQ(recorder.messages.size(), 1u);
+  EXPECT_TRUE(contains(recorder.messages[0], "after the parse"));
+  console_bridge::restorePreviousOutputHandler();
+}
+
+TEST_F(UrdfFilesTest, MeshWithANonFiniteVertexNamesTheUrdfLinkAndMesh) {
+  write("meshes/nan.obj", "v 0 0 0\nv nan 1 0\nv 0 1 0\nf 1 2 3\n");
+  const std::string path =
+      write("robot.urdf", twoLinks("<collision><geometry><mesh filename=\""
+                                   "meshes/nan.obj\"/></geometry></collision>"));
+  try {
+    mrmp::loadUrdf(path);
+    FAIL() << "expected a ParseError";
+  } catch (const mrmp::ParseError& e) {
+    const std::string message = e.what();
+    EXPECT_EQ(e.file(), path);
+    EXPECT_EQ(e.line(), 6);
+    EXPECT_TRUE(contains(message, "link 'arm'")) << message;
+    EXPECT_TRUE(contains(message, "nan.obj:2: vertex 2 has a non-finite coordinate (nan)"))
+        << message;
+  }
 }
 
 }  // namespace
