@@ -157,7 +157,8 @@ Solution loadPlan(const Instance& instance, const std::string& path) {
   nlohmann::json doc;
   try {
     doc = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {
+    // parse_error, and out_of_range for a number beyond double's range (1e3000).
     throw ParseError(path, 0, std::string("malformed JSON: ") + e.what());
   }
   return PlanReader(instance, path).read(doc);
