@@ -1,9 +1,12 @@
 // `mrmp solve`: solve one instance and report the result.
 
 #include <atomic>
+#include <chrono>
 #include <csignal>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -20,7 +23,7 @@
 namespace mrmp::cli {
 namespace {
 
-// Set by SIGINT/SIGTERM; the solver's termination condition watches it.
+// Set by SIGINT/SIGTERM; the termination condition of the setup and the search watches it.
 std::atomic<bool> g_stop{false};
 
 extern "C" void onSignal(int) { g_stop.store(true); }
@@ -48,20 +51,56 @@ ParamList parseParams(const std::vector<std::string>& items) {
   return out;
 }
 
-int run(const SolveOptions& o) {
-  auto solver = makeSolver(o.solver, parseParams(o.params));
-  const LoadedProblem problem = loadProblem(o.problem);
+using Clock = std::chrono::steady_clock;
 
+double secondsSince(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// Ctrl-C and SIGTERM set g_stop while a solve runs (from before loading to the end of search).
+class StopOnSignal {
+ public:
+  StopOnSignal() {
+    std::signal(SIGINT, onSignal);
+    std::signal(SIGTERM, onSignal);
+  }
+  ~StopOnSignal() {
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
+  }
+  StopOnSignal(const StopOnSignal&) = delete;
+  StopOnSignal& operator=(const StopOnSignal&) = delete;
+};
+
+int run(const SolveOptions& o) {
+  // -t bounds the whole command: the deadline starts before anything is loaded, and the setup
+  // (roadmap, components, conflict tables) checks it as the search does.
+  const Clock::time_point start = Clock::now();
   Termination termination;
   termination.setTimeLimit(o.time_limit);
   termination.setNodeLimit(o.node_limit);
   termination.setStopFlag(&g_stop);
-  std::signal(SIGINT, onSignal);
-  std::signal(SIGTERM, onSignal);
-  const SolveInput input{*problem.instance, *problem.conflicts, termination, nullptr};
-  const SolveResult result = solver->solve(input);
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
+  std::optional<StopOnSignal> signals;
+  signals.emplace();
+  auto solver = makeSolver(o.solver, parseParams(o.params));
+
+  LoadedProblem problem;
+  SolveResult result;
+  std::string setup_step;  // the setup step that was stopped, if any
+  try {
+    problem = loadProblem(o.problem, &termination);
+  } catch (const Interrupted& e) {
+    setup_step = e.step();
+    result.status =
+        e.reason() == StopReason::Interrupted ? SolveStatus::Interrupted : SolveStatus::Timeout;
+  }
+  const double setup_s = secondsSince(start);
+  const bool loaded = problem.instance != nullptr;
+  if (loaded) {
+    const SolveInput input{*problem.instance, *problem.conflicts, termination, nullptr};
+    result = solver->solve(input);
+  }
+  signals.reset();
 
   ValidationResult validation;
   if (result.solved() && o.validate) {
@@ -73,18 +112,27 @@ int run(const SolveOptions& o) {
     savePlan(*problem.instance, result.solution, o.plan_out);
   }
 
+  const bool grid = !o.problem.grid.map.empty();
   const double r = problem.cost_unit;
   const long long soc_steps = result.solved() ? sumOfCosts(result.solution) : 0;
   const Timestep span = result.solved() ? makespan(result.solution) : 0;
   const SolveStats& s = result.stats;
+  const bool stopped = result.status == SolveStatus::Timeout ||
+                       result.status == SolveStatus::Interrupted ||
+                       result.status == SolveStatus::NodeLimit;
   if (o.json) {
-    nlohmann::json j;
+    using nlohmann::json;
+    auto known = [loaded](auto value) { return loaded ? json(value) : json(nullptr); };
+    json j;
     j["solved"] = result.solved();
     j["status"] = toString(result.status);
-    j["soc"] = result.solved() ? nlohmann::json(double(soc_steps) / r) : nlohmann::json(nullptr);
-    j["soc_steps"] = result.solved() ? nlohmann::json(soc_steps) : nlohmann::json(nullptr);
-    j["makespan"] = result.solved() ? nlohmann::json(span) : nlohmann::json(nullptr);
+    if (stopped) j["stopped_in"] = loaded ? "search" : "setup";
+    if (!loaded) j["stopped_at"] = setup_step;
+    j["soc"] = result.solved() ? json(double(soc_steps) / r) : json(nullptr);
+    j["soc_steps"] = result.solved() ? json(soc_steps) : json(nullptr);
+    j["makespan"] = result.solved() ? json(span) : json(nullptr);
     j["runtime_s"] = s.runtime_s;
+    j["setup_s"] = setup_s;
     j["hl_expanded"] = s.hl_expanded;
     j["hl_generated"] = s.hl_generated;
     j["ll_searches"] = s.ll_searches;
@@ -96,21 +144,30 @@ int run(const SolveOptions& o) {
     if (result.solved() && o.validate) j["valid"] = validation.valid;
     if (!validation.valid) j["violation"] = validation.violation;
     j["solver"] = solver->name();
-    nlohmann::json params = nlohmann::json::object();
+    json params = json::object();
     for (const auto& [k, v] : solver->params()) params[k] = v;
     j["params"] = params;
-    j[problem.grid ? "map" : "problem"] = problem.name;
-    j["agents"] = problem.instance->size();
-    if (problem.grid) j["resolution"] = problem.resolution;
-    j["vertices"] = problem.vertices;
-    j["build_time_s"] = problem.build_seconds;
+    if (loaded) {
+      j[grid ? "map" : "problem"] = problem.name;
+    } else {
+      j[grid ? "map" : "problem"] =
+          std::filesystem::path(grid ? o.problem.grid.map : o.problem.problem).stem().string();
+    }
+    j["agents"] = loaded ? json(problem.instance->size())
+                         : (grid ? json(o.problem.grid.agents) : json(nullptr));
+    if (grid) j["resolution"] = o.problem.grid.resolution;
+    j["vertices"] = known(problem.vertices);
+    j["build_time_s"] = known(problem.build_seconds);
     j["edge_check"] = problem.edge_check == EdgeCheck::Swept ? "swept" : "midpoint";
     j["time_limit_s"] = o.time_limit;
+    j["total_s"] = secondsSince(start);
     std::cout << j.dump() << "\n";
   } else {
-    std::cout << "status       " << toString(result.status) << "\n";
+    std::cout << "status       " << toString(result.status);
+    if (!loaded) std::cout << " (during setup: " << setup_step << ")";
+    std::cout << "\n";
     if (result.solved()) {
-      std::cout << "soc          " << double(soc_steps) / r << (problem.grid ? " cells (" : " (")
+      std::cout << "soc          " << double(soc_steps) / r << (grid ? " cells (" : " (")
                 << soc_steps << " timesteps)\n"
                 << "makespan     " << span << " timesteps\n";
       if (o.validate) {
@@ -118,12 +175,15 @@ int run(const SolveOptions& o) {
                   << "\n";
       }
     }
-    std::cout << "runtime      " << std::fixed << std::setprecision(4) << s.runtime_s
-              << " s (low level " << s.low_level_s << " s, conflicts " << s.conflicts_s << " s)\n"
+    std::cout << std::fixed << std::setprecision(4) << "setup        " << setup_s
+              << " s (load, roadmap, conflict tables)\n"
+              << "runtime      " << s.runtime_s << " s (low level " << s.low_level_s
+              << " s, conflicts " << s.conflicts_s << " s)\n"
               << "high level   " << s.hl_expanded << " expanded, " << s.hl_generated
               << " generated\n"
               << "low level    " << s.ll_searches << " searches, " << s.ll_expanded << " expanded\n"
-              << "peak memory  " << std::setprecision(1) << peakRssBytes() / 1048576.0 << " MiB\n";
+              << "peak memory  " << std::setprecision(1) << peakRssBytes() / 1048576.0 << " MiB\n"
+              << "total        " << std::setprecision(4) << secondsSince(start) << " s\n";
   }
   if (!validation.valid) return kExitNotOk;
   return result.solved() ? kExitOk : kExitNotOk;

@@ -15,14 +15,14 @@ void addProblemOptions(CLI::App& app, ProblemOptions& o) {
   app.callback([&app, &o] { o.edge_check_given = app.count("--edge-check") > 0; });
 }
 
-LoadedProblem loadProblem(const ProblemOptions& o) {
+LoadedProblem loadProblem(const ProblemOptions& o, const Termination* termination) {
   LoadedProblem p;
   const bool grid = !o.grid.map.empty() || !o.grid.scen.empty() || o.grid.agents > 0;
   if (!o.problem.empty()) {
     if (grid) throw InputError("give either --problem or --map/--scen/--agents, not both");
     std::optional<EdgeCheck> check;
     if (o.edge_check_given) check = parseEdgeCheck(o.grid.edge_check);
-    p.robots = std::make_shared<RobotProblem>(loadProblemFile(o.problem, check));
+    p.robots = std::make_shared<RobotProblem>(loadProblemFile(o.problem, check, termination));
     p.name = p.robots->name;
     p.instance = &p.robots->instance;
     p.conflicts = p.robots->conflicts.get();
@@ -40,7 +40,7 @@ LoadedProblem loadProblem(const ProblemOptions& o) {
   }
   const auto t0 = std::chrono::steady_clock::now();
   p.grid = std::make_shared<GridProblem>(
-      loadGridProblem(o.grid.map, o.grid.scen, o.grid.agents, o.grid.settings()));
+      loadGridProblem(o.grid.map, o.grid.scen, o.grid.agents, o.grid.settings(), termination));
   p.build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   p.name = p.grid->setting->map().name();
   p.instance = &p.grid->instance;

@@ -38,7 +38,9 @@ struct LoadedProblem {
 /// Registers --map/--scen/--agents/--resolution/--footprint/--edge-check and --problem.
 void addProblemOptions(CLI::App& app, ProblemOptions& options);
 
-/// Loads the problem the options name. Throws InputError when neither or both kinds are given.
-LoadedProblem loadProblem(const ProblemOptions& options);
+/// Loads the problem the options name. Throws InputError when neither or both kinds are given,
+/// and Interrupted when `termination` (may be null) says stop while roadmaps and conflict
+/// tables are built.
+LoadedProblem loadProblem(const ProblemOptions& options, const Termination* termination = nullptr);
 
 }  // namespace mrmp::cli

@@ -4,21 +4,22 @@
 
 namespace mrmp {
 
-GridSetting::GridSetting(GridMap map, const GridSettings& settings)
+GridSetting::GridSetting(GridMap map, const GridSettings& settings, const Termination* termination)
     : map_(std::move(map)), settings_(settings) {
   HybridGridParams params;
   params.resolution = settings.resolution;
   params.footprint = settings.footprint;
+  params.termination = termination;
   grid_ = buildHybridGridRoadmap(map_, params);
   robot_ =
       std::make_shared<const RobotBody>(RobotBody::square(settings.footprint, settings.tolerances));
   workspace_ = gridWorkspace(map_);
 
-  component_ = connectedComponents(*grid_.roadmap);
+  component_ = connectedComponents(*grid_.roadmap, termination);
 }
 
 GridProblem makeGridProblem(std::shared_ptr<const GridSetting> setting, const Scenario& scenario,
-                            int agents) {
+                            int agents, const Termination* termination) {
   GridProblem p;
   p.entries = scenarioAgents(scenario, setting->map(), agents);
   const HybridGridRoadmap& grid = setting->grid();
@@ -47,19 +48,19 @@ GridProblem makeGridProblem(std::shared_ptr<const GridSetting> setting, const Sc
     bodies.push_back(setting->robot());
   }
   checkInstance(p.instance);
-  p.conflicts =
-      std::make_unique<LatticeConflictChecker>(p.instance, bodies, setting->settings().edge_check);
+  p.conflicts = std::make_unique<LatticeConflictChecker>(
+      p.instance, bodies, setting->settings().edge_check, termination);
   p.geometry = std::make_unique<FclGeometricModel>(setting->workspace(), bodies);
   p.setting = std::move(setting);
   return p;
 }
 
 GridProblem loadGridProblem(const std::string& map_file, const std::string& scen_file, int agents,
-                            const GridSettings& settings) {
+                            const GridSettings& settings, const Termination* termination) {
   GridMap map = loadMovingAiMap(map_file);
   const Scenario scen = loadMovingAiScenario(scen_file);
-  return makeGridProblem(std::make_shared<const GridSetting>(std::move(map), settings), scen,
-                         agents);
+  return makeGridProblem(std::make_shared<const GridSetting>(std::move(map), settings, termination),
+                         scen, agents, termination);
 }
 
 }  // namespace mrmp

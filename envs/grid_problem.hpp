@@ -15,6 +15,7 @@
 #include "mrmp/geometric_model.hpp"
 #include "mrmp/grid_map.hpp"
 #include "mrmp/instance.hpp"
+#include "mrmp/termination.hpp"
 #include "roadmaps/hybrid_grid_roadmap.hpp"
 
 namespace mrmp {
@@ -31,8 +32,9 @@ struct GridSettings {
 /// built once and shared by every instance on that map and resolution.
 class GridSetting {
  public:
-  /// Builds the hybrid grid roadmap of `map`. Throws InputError for bad settings.
-  GridSetting(GridMap map, const GridSettings& settings);
+  /// Builds the hybrid grid roadmap of `map`. Throws InputError for bad settings, and
+  /// Interrupted when `termination` (may be null; checked every lattice row) says stop.
+  GridSetting(GridMap map, const GridSettings& settings, const Termination* termination = nullptr);
 
   /// The map.
   const GridMap& map() const noexcept { return map_; }
@@ -70,12 +72,14 @@ struct GridProblem {
 /// The first `agents` agents of `scenario` on `setting`. Each scenario cell maps to the vertex at
 /// the cell's centre. Throws ParseError naming the scenario file and line for a start or goal
 /// that is blocked or off the roadmap, duplicate starts or goals, a goal unreachable from its
-/// start, or a scenario for a map of another size.
+/// start, or a scenario for a map of another size. Throws Interrupted when `termination` (may be
+/// null) says stop while the conflict checker is built.
 GridProblem makeGridProblem(std::shared_ptr<const GridSetting> setting, const Scenario& scenario,
-                            int agents);
+                            int agents, const Termination* termination = nullptr);
 
-/// Loads map and scenario files and builds the problem in one go.
+/// Loads map and scenario files and builds the problem in one go, checking `termination` (may
+/// be null) throughout.
 GridProblem loadGridProblem(const std::string& map_file, const std::string& scen_file, int agents,
-                            const GridSettings& settings);
+                            const GridSettings& settings, const Termination* termination = nullptr);
 
 }  // namespace mrmp

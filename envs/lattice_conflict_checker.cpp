@@ -76,7 +76,7 @@ struct LatticeConflictChecker::Stencils {
 
 LatticeConflictChecker::LatticeConflictChecker(const Instance& instance,
                                                std::vector<std::shared_ptr<const RobotBody>> bodies,
-                                               EdgeCheck edge_check)
+                                               EdgeCheck edge_check, const Termination* termination)
     : edge_check_(edge_check) {
   if (instance.size() == 0) throw InputError("lattice conflict checker: no agents");
   if (bodies.size() != instance.size()) {
@@ -95,7 +95,9 @@ LatticeConflictChecker::LatticeConflictChecker(const Instance& instance,
   // Which move directions occur, so swept stencils are computed only for those.
   std::vector<bool> used(kNumDirs, false);
   used[kWaitDir] = true;
+  constexpr const char* kStep = "lattice conflict checker";
   for (EdgeId e = 0; e < roadmap_->numEdges(); ++e) {
+    if ((e & 0xffff) == 0) throwIfStopped(termination, kStep);
     const int dx =
         roadmap_->latticeX(roadmap_->target(e)) - roadmap_->latticeX(roadmap_->source(e));
     const int dy =
@@ -143,6 +145,8 @@ LatticeConflictChecker::LatticeConflictChecker(const Instance& instance,
       st->motion.assign(side * side * (st->swept ? kNumDirs * kNumDirs : 1), 0);
       for (int dy = -st->rm; dy <= st->rm; ++dy) {
         for (int dx = -st->rm; dx <= st->rm; ++dx) {
+          // A swept offset takes up to 81 continuous tests: check at every offset.
+          throwIfStopped(termination, kStep);
           const double ox = dx * s / 2, oy = dy * s / 2;  // B's midpoint relative to A's
           if (!st->swept) {
             st->motion[st->motionIndex(0, 0, dx, dy)] =

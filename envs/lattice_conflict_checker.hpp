@@ -9,6 +9,7 @@
 #include "mrmp/conflict_checker.hpp"
 #include "mrmp/geometric_model.hpp"
 #include "mrmp/instance.hpp"
+#include "mrmp/termination.hpp"
 
 namespace mrmp {
 
@@ -26,10 +27,12 @@ namespace mrmp {
 class LatticeConflictChecker : public ConflictChecker {
  public:
   /// `bodies[a]` is agent a's robot type (agents may share one). All agents must use the same
-  /// lattice roadmap. Throws InputError otherwise.
+  /// lattice roadmap. Throws InputError otherwise, and Interrupted when `termination` (may be
+  /// null; checked every 65536 edges and at every stencil offset) says stop.
   LatticeConflictChecker(const Instance& instance,
                          std::vector<std::shared_ptr<const RobotBody>> bodies,
-                         EdgeCheck edge_check = EdgeCheck::Midpoint);
+                         EdgeCheck edge_check = EdgeCheck::Midpoint,
+                         const Termination* termination = nullptr);
   ~LatticeConflictChecker() override;
 
   std::optional<Conflict> firstConflict(const Solution& solution) const override;

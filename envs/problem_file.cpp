@@ -156,7 +156,8 @@ struct RobotEntry {
 
 }  // namespace
 
-RobotProblem loadProblemFile(const std::string& path, std::optional<EdgeCheck> edge_check) {
+RobotProblem loadProblemFile(const std::string& path, std::optional<EdgeCheck> edge_check,
+                             const Termination* termination) {
   const Reader rd(path);
   if (!fs::exists(path)) throw ParseError(path, 0, "cannot open file");
   YAML::Node doc;
@@ -221,6 +222,7 @@ RobotProblem loadProblemFile(const std::string& path, std::optional<EdgeCheck> e
   }
   const bool lattice = p.roadmap_kind == "lattice";
   PrmParams prm;
+  prm.termination = termination;
   prm.star = p.roadmap_kind == "prmstar";
   if (rm["vertices"]) prm.vertices = rd.count(rm["vertices"], "roadmap.vertices");
   if (rm["k"]) prm.k = unsigned(rd.count(rm["k"], "roadmap.k"));
@@ -240,6 +242,7 @@ RobotProblem loadProblemFile(const std::string& path, std::optional<EdgeCheck> e
   if (lattice && rotation) rd.fail(rm, "lattice roadmaps are R2: set rotation: false");
   const Workspace& ws = p.workspace;
   LatticeRoadmapParams lp;
+  lp.termination = termination;
   if (lattice) {
     lp.spacing = rm["spacing"] ? rd.positive(rm["spacing"], "roadmap.spacing") : 1.0;
     std::vector<double> origin = {ws.min_x, ws.min_y};
@@ -311,7 +314,7 @@ RobotProblem loadProblemFile(const std::string& path, std::optional<EdgeCheck> e
           buildPrmRoadmapWith(space, cb, state_valid, motion_valid, prm, timing, required));
       for (std::size_t j = 0; j < required.size(); ++j) ids.push_back(VertexId(j));
     }
-    const auto comp = connectedComponents(*roadmap);
+    const auto comp = connectedComponents(*roadmap, termination);
     for (std::size_t m = 0; m < idx.size(); ++m) {
       const RobotEntry& e = robots[idx[m]];
       Agent& a = p.instance.agents[idx[m]];
@@ -328,7 +331,8 @@ RobotProblem loadProblemFile(const std::string& path, std::optional<EdgeCheck> e
     }
   }
   checkInstance(p.instance);
-  p.conflicts = std::make_unique<RoadmapConflictChecker>(p.instance, p.bodies, p.edge_check);
+  p.conflicts =
+      std::make_unique<RoadmapConflictChecker>(p.instance, p.bodies, p.edge_check, termination);
   p.geometry = std::make_unique<FclGeometricModel>(p.workspace, p.bodies);
 
   // Robots that collide at their starts, or at their goals, make the problem unsolvable.

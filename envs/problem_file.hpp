@@ -13,6 +13,7 @@
 #include "mrmp/conflict_checker.hpp"
 #include "mrmp/geometric_model.hpp"
 #include "mrmp/instance.hpp"
+#include "mrmp/termination.hpp"
 
 namespace mrmp {
 
@@ -58,8 +59,10 @@ struct RobotProblem {
 /// test. `edge_check` overrides the file's choice. Throws ParseError naming the file and line for
 /// malformed YAML, unknown keys or bad values, and InputError (naming the robot) for a start or
 /// goal in collision, two robots colliding at their starts or goals, or a goal the roadmap does
-/// not connect to its start.
+/// not connect to its start. Throws Interrupted when `termination` (may be null; checked while
+/// roadmaps and conflict tables are built) says stop.
 RobotProblem loadProblemFile(const std::string& path,
-                             std::optional<EdgeCheck> edge_check = std::nullopt);
+                             std::optional<EdgeCheck> edge_check = std::nullopt,
+                             const Termination* termination = nullptr);
 
 }  // namespace mrmp

@@ -62,6 +62,8 @@ struct Disc {
   double x, y, r;
 };
 
+constexpr const char* kStep = "conflict tables";
+
 // Candidate pairs of discs from two lists, by a uniform grid over the second.
 template <class F>
 void forCandidatePairs(const std::vector<Disc>& as, const std::vector<Disc>& bs, F&& f) {
@@ -107,7 +109,7 @@ void toRows(std::vector<std::vector<std::uint32_t>>& rows, std::vector<std::uint
 
 RoadmapConflictChecker::RoadmapConflictChecker(const Instance& instance,
                                                std::vector<std::shared_ptr<const RobotBody>> bodies,
-                                               EdgeCheck edge_check)
+                                               EdgeCheck edge_check, const Termination* termination)
     : edge_check_(edge_check) {
   if (bodies.size() != instance.size()) {
     throw InputError("conflict checker: one robot body per agent expected");
@@ -133,6 +135,7 @@ RoadmapConflictChecker::RoadmapConflictChecker(const Instance& instance,
   // Enumerate the places of every type, with their bounding discs.
   std::vector<std::vector<Disc>> state_discs(types_.size()), motion_discs(types_.size());
   for (std::size_t ti = 0; ti < types_.size(); ++ti) {
+    throwIfStopped(termination, kStep);
     Type& t = *types_[ti];
     const Roadmap& r = *t.roadmap;
     const auto nv = std::uint32_t(r.numVertices());
@@ -160,10 +163,12 @@ RoadmapConflictChecker::RoadmapConflictChecker(const Instance& instance,
     }
     const double radius = t.body->radius();
     for (const Place& p : t.state_place) {
+      if ((t.state_pose.size() & 0xffff) == 0) throwIfStopped(termination, kStep);
       t.state_pose.push_back(t.body->pose(t.config(p, 0.0).data()));
       state_discs[ti].push_back({t.state_pose.back().x, t.state_pose.back().y, radius});
     }
     for (const Place& p : t.motion_place) {
+      if ((t.motion_from.size() & 0xffff) == 0) throwIfStopped(termination, kStep);
       const Pose2 a = t.body->pose(t.config(p, 0.0).data());
       const Pose2 m = t.body->pose(t.config(p, 0.5).data());
       const Pose2 b = t.body->pose(t.config(p, 1.0).data());
@@ -190,8 +195,10 @@ RoadmapConflictChecker::RoadmapConflictChecker(const Instance& instance,
       auto table = std::make_unique<Table>();
       auto flipped = std::make_unique<Table>();
       std::vector<std::vector<std::uint32_t>> rows(A.num_states), cols(B.num_states);
+      std::size_t tested = 0;  // exact tests, between two termination checks
       forCandidatePairs(state_discs[ta], state_discs[tb], [&](std::uint32_t i, std::uint32_t j) {
         if (same && j < i) return;  // symmetric: each unordered pair once
+        if (++tested % 1024 == 0) throwIfStopped(termination, kStep);
         if (!collide(ba, A.state_pose[i], bb, B.state_pose[j])) return;
         rows[i].push_back(j);
         (same ? rows[j] : cols[j]).push_back(i);
@@ -202,6 +209,7 @@ RoadmapConflictChecker::RoadmapConflictChecker(const Instance& instance,
       cols.assign(same ? 0 : B.num_motions, {});
       forCandidatePairs(motion_discs[ta], motion_discs[tb], [&](std::uint32_t i, std::uint32_t j) {
         if (same && j < i) return;
+        if (++tested % 1024 == 0) throwIfStopped(termination, kStep);
         bool hit;
         if (edge_check == EdgeCheck::Midpoint) {
           hit = collide(ba, A.motion_mid[i], bb, B.motion_mid[j]);

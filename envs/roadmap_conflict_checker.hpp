@@ -10,6 +10,7 @@
 #include "mrmp/conflict_checker.hpp"
 #include "mrmp/geometric_model.hpp"
 #include "mrmp/instance.hpp"
+#include "mrmp/termination.hpp"
 
 namespace mrmp {
 
@@ -26,10 +27,12 @@ namespace mrmp {
 /// tables. Construction cost grows with the number of places and their density.
 class RoadmapConflictChecker : public ConflictChecker {
  public:
-  /// `bodies[a]` is agent a's robot body. Throws InputError for a missing roadmap or body.
+  /// `bodies[a]` is agent a's robot body. Throws InputError for a missing roadmap or body, and
+  /// Interrupted when `termination` (may be null; checked every few thousand places) says stop.
   RoadmapConflictChecker(const Instance& instance,
                          std::vector<std::shared_ptr<const RobotBody>> bodies,
-                         EdgeCheck edge_check = EdgeCheck::Midpoint);
+                         EdgeCheck edge_check = EdgeCheck::Midpoint,
+                         const Termination* termination = nullptr);
   ~RoadmapConflictChecker() override;
 
   std::optional<Conflict> firstConflict(const Solution& solution) const override;

@@ -29,19 +29,27 @@ ResultRow instanceRow(const InstanceTask& task, const std::string& status) {
 InstanceOutcome runInstance(const InstanceTask& task, std::shared_ptr<const GridSetting> setting,
                             const Scenario& scenario, DistanceCache* distances) {
   InstanceOutcome out;
+  // As for `mrmp solve`, the limit covers the instance's own setup (its conflict checker) and
+  // the search; the shared setting and distance tables were built once, before.
+  Termination termination;
+  termination.setTimeLimit(task.time_limit_s);
+  termination.setStopFlag(task.stop);
   GridProblem problem;
   std::unique_ptr<Solver> solver;
   try {
     solver = makeSolver(task.series->solver, task.series->params);
-    problem = makeGridProblem(std::move(setting), scenario, task.agents);
+    problem = makeGridProblem(std::move(setting), scenario, task.agents, &termination);
   } catch (const InputError& e) {
     out.row = instanceRow(task, row_status::kError);
     out.message = e.what();
     return out;
+  } catch (const Interrupted& e) {
+    out.row =
+        instanceRow(task, toString(e.reason() == StopReason::Interrupted ? SolveStatus::Interrupted
+                                                                         : SolveStatus::Timeout));
+    out.message = std::string("stopped during setup: ") + e.what();
+    return out;
   }
-  Termination termination;
-  termination.setTimeLimit(task.time_limit_s);
-  termination.setStopFlag(task.stop);
   const SolveInput input{problem.instance, *problem.conflicts, termination, distances};
   const SolveResult result = solver->solve(input);
 

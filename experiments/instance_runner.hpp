@@ -18,7 +18,7 @@ namespace mrmp {
 struct InstanceTask {
   const Series* series = nullptr;              ///< the series (must outlive the task)
   int agents = 0;                              ///< the first `agents` agents of the scenario
-  double time_limit_s = 0.0;                   ///< the solver's deadline
+  double time_limit_s = 0.0;                   ///< deadline of the instance's setup and search
   EdgeCheck edge_check = EdgeCheck::Midpoint;  ///< recorded in the row (the setting's check)
   const std::atomic<bool>* stop = nullptr;     ///< optional stop flag for the solver
 };
@@ -35,9 +35,12 @@ struct InstanceOutcome {
 ResultRow instanceRow(const InstanceTask& task, const std::string& status);
 
 /// Builds the problem of `task` on `setting` and `scenario`, solves it with a new solver and
-/// validates a solution with validateSolution. An instance that cannot be built (InputError) is
-/// an `error` row with the message. std::bad_alloc propagates (the caller records out of
-/// memory). `distances` may be null.
+/// validates a solution with validateSolution. The time limit starts before the problem is
+/// built (its conflict checker counts, the shared `setting` and `distances` do not); the row's
+/// time is the solver's runtime (the search), as in the study. An instance that cannot be built
+/// (InputError) is an `error` row with the message; one stopped while built is a `timeout` (or
+/// `interrupted`) row with time 0 and a message naming the step. std::bad_alloc propagates
+/// (the caller records out of memory). `distances` may be null.
 InstanceOutcome runInstance(const InstanceTask& task, std::shared_ptr<const GridSetting> setting,
                             const Scenario& scenario, DistanceCache* distances);
 

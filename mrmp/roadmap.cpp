@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 #include <string>
+
+#include "mrmp/error.hpp"
 
 namespace mrmp {
 
@@ -50,16 +53,26 @@ std::size_t Roadmap::memoryBytes() const noexcept {
          lattice_y_.capacity() * sizeof(std::int32_t) + row_begin_.capacity() * sizeof(VertexId);
 }
 
-std::vector<std::uint32_t> connectedComponents(const Roadmap& roadmap) {
+namespace {
+
+constexpr std::size_t kCheckEvery = 65536;  // vertices or edges between termination checks
+
+}  // namespace
+
+std::vector<std::uint32_t> connectedComponents(const Roadmap& roadmap,
+                                               const Termination* termination) {
   constexpr auto kNone = std::uint32_t(-1);
   std::vector<std::uint32_t> component(roadmap.numVertices(), kNone);
   std::vector<VertexId> queue;
+  queue.reserve(roadmap.numVertices());  // no reallocation copies between termination checks
   std::uint32_t next = 0;
   for (VertexId s = 0; s < roadmap.numVertices(); ++s) {
+    if (s % kCheckEvery == 0) throwIfStopped(termination, "connected components");
     if (component[s] != kNone) continue;
     component[s] = next;
     queue.assign(1, s);
     for (std::size_t i = 0; i < queue.size(); ++i) {
+      if (i % kCheckEvery == kCheckEvery - 1) throwIfStopped(termination, "connected components");
       for (EdgeId e = roadmap.edgesBegin(queue[i]); e < roadmap.edgesEnd(queue[i]); ++e) {
         const VertexId u = roadmap.target(e);
         if (component[u] == kNone) {
@@ -126,7 +139,8 @@ void RoadmapBuilder::setLattice(const LatticeInfo& info) {
   lattice_ = info;
 }
 
-Roadmap RoadmapBuilder::build() && {
+Roadmap RoadmapBuilder::build(const Termination* termination) && {
+  constexpr const char* kStep = "roadmap";
   Roadmap r;
   r.space_ = space_;
   r.dim_ = dim_;
@@ -134,16 +148,22 @@ Roadmap RoadmapBuilder::build() && {
 
   // Counting sort of both directions by source, then sort each row by target.
   std::vector<EdgeId> offsets(n + 1, 0);
-  for (const auto& e : edges_) {
+  for (std::size_t i = 0; i < edges_.size(); ++i) {
+    if (i % kCheckEvery == 0) throwIfStopped(termination, kStep);
+    const PendingEdge& e = edges_[i];
     ++offsets[e.u + 1];
     ++offsets[e.v + 1];
   }
   for (std::size_t i = 0; i < n; ++i) offsets[i + 1] += offsets[i];
-  std::vector<VertexId> targets(offsets[n]);
-  std::vector<Timestep> durations(offsets[n]);
+  // Not value-initialized: the loop below writes every slot, so large roadmaps touch this memory
+  // (seconds of page faults) between termination checks rather than all at once.
+  const std::unique_ptr<VertexId[]> targets(new VertexId[offsets[n]]);
+  const std::unique_ptr<Timestep[]> durations(new Timestep[offsets[n]]);
   {
     std::vector<EdgeId> fill(offsets.begin(), offsets.end() - 1);
-    for (const auto& e : edges_) {
+    for (std::size_t i = 0; i < edges_.size(); ++i) {
+      if (i % kCheckEvery == 0) throwIfStopped(termination, kStep);
+      const PendingEdge& e = edges_[i];
       targets[fill[e.u]] = e.v;
       durations[fill[e.u]++] = e.duration;
       targets[fill[e.v]] = e.u;
@@ -155,13 +175,15 @@ Roadmap RoadmapBuilder::build() && {
 
   // Sort each row by target and merge duplicates (keep the shortest duration).
   r.offsets_.assign(n + 1, 0);
-  r.targets_.reserve(targets.size());
+  r.targets_.reserve(offsets[n]);
+  r.sources_.reserve(offsets[n]);
   std::vector<std::uint16_t> merged_durations;
-  merged_durations.reserve(targets.size());
+  merged_durations.reserve(offsets[n]);
   std::vector<std::pair<VertexId, Timestep>> row;
   bool unit = true;
   Timestep max_duration = 1;
   for (std::size_t v = 0; v < n; ++v) {
+    if (v % kCheckEvery == 0) throwIfStopped(termination, kStep);
     row.clear();
     for (EdgeId e = offsets[v]; e < offsets[v + 1]; ++e) row.emplace_back(targets[e], durations[e]);
     std::sort(row.begin(), row.end());

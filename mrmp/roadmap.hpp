@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "mrmp/ids.hpp"
+#include "mrmp/termination.hpp"
 
 namespace mrmp {
 
@@ -111,8 +112,10 @@ class Roadmap {
 };
 
 /// The connected component of every vertex of `roadmap` (components numbered from 0 in order of
-/// their smallest vertex).
-std::vector<std::uint32_t> connectedComponents(const Roadmap& roadmap);
+/// their smallest vertex). Throws Interrupted (mrmp/error.hpp) when `termination` (may be null;
+/// checked every 65536 vertices) says stop.
+std::vector<std::uint32_t> connectedComponents(const Roadmap& roadmap,
+                                               const Termination* termination = nullptr);
 
 /// Collects vertices and undirected edges, then produces an immutable Roadmap.
 class RoadmapBuilder {
@@ -135,8 +138,10 @@ class RoadmapBuilder {
   /// Number of vertices added so far.
   std::size_t numVertices() const noexcept { return configs_.size() / dim_; }
 
-  /// Builds the roadmap. Duplicate edges are merged (keeping the shortest duration).
-  Roadmap build() &&;
+  /// Builds the roadmap. Duplicate edges are merged (keeping the shortest duration). Throws
+  /// Interrupted (mrmp/error.hpp) when `termination` (may be null; checked every 65536 vertices
+  /// or edges) says stop: on large roadmaps this takes seconds.
+  Roadmap build(const Termination* termination = nullptr) &&;
 
  private:
   struct PendingEdge {

@@ -84,7 +84,8 @@ class ExactFootprint {
 
 // Builds the roadmap row by row, holding only three lattice rows of flags at a time.
 template <class Free>
-HybridGridRoadmap build(const GridMap& map, int r, const Free& free) {
+HybridGridRoadmap build(const GridMap& map, int r, const Free& free,
+                        const Termination* termination) {
   const int lw = (map.width() - 1) * r + 1;
   const int lh = (map.height() - 1) * r + 1;
   LatticeInfo info;
@@ -95,6 +96,9 @@ HybridGridRoadmap build(const GridMap& map, int r, const Free& free) {
   info.spacing = 1.0 / r;
   RoadmapBuilder builder(ConfigSpace::R2);
   builder.setLattice(info);
+  // Room for every lattice point and its two forward edges: address space only until used, and
+  // no reallocation copies (seconds on large maps) between two termination checks.
+  builder.reserve(std::size_t(lw) * lh, 2 * std::size_t(lw) * lh);
 
   // Row state: point clear; horizontal edge ix -> ix+1 clear; vertical edge iy -> iy+1 clear.
   auto point_row = [&](int iy, std::vector<std::uint8_t>& out) {
@@ -123,6 +127,7 @@ HybridGridRoadmap build(const GridMap& map, int r, const Free& free) {
   point_row(0, pts_cur);
   double config[2];
   for (int iy = 0; iy < lh; ++iy) {
+    throwIfStopped(termination, "hybrid grid roadmap");
     point_row(iy + 1, pts_next);
     horizontal_row(iy, pts_cur, horiz);
     vertical_row(iy, pts_cur, pts_next, vert_down);
@@ -148,7 +153,7 @@ HybridGridRoadmap build(const GridMap& map, int r, const Free& free) {
   HybridGridRoadmap out;
   out.resolution = r;
   out.lattice_points = std::size_t(lw) * lh;
-  out.roadmap = std::make_shared<const Roadmap>(std::move(builder).build());
+  out.roadmap = std::make_shared<const Roadmap>(std::move(builder).build(termination));
   return out;
 }
 
@@ -168,15 +173,19 @@ void checkParams(const GridMap& map, const HybridGridParams& params) {
 HybridGridRoadmap buildHybridGridRoadmap(const GridMap& map, const HybridGridParams& params) {
   checkParams(map, params);
   const ExactFootprint exact(map, params.resolution, params.footprint);
-  return build(map, params.resolution, [&](int jx, int jy) { return exact.free(jx, jy); });
+  return build(
+      map, params.resolution, [&](int jx, int jy) { return exact.free(jx, jy); },
+      params.termination);
 }
 
 HybridGridRoadmap buildHybridGridRoadmap(const GridMap& map, const HybridGridParams& params,
                                          const FootprintFree& is_free) {
   checkParams(map, params);
   const double r = params.resolution;
-  return build(map, params.resolution,
-               [&](int jx, int jy) { return is_free(0.5 + jx / (2.0 * r), 0.5 + jy / (2.0 * r)); });
+  return build(
+      map, params.resolution,
+      [&](int jx, int jy) { return is_free(0.5 + jx / (2.0 * r), 0.5 + jy / (2.0 * r)); },
+      params.termination);
 }
 
 }  // namespace mrmp

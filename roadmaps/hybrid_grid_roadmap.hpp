@@ -8,6 +8,7 @@
 
 #include "mrmp/grid_map.hpp"
 #include "mrmp/roadmap.hpp"
+#include "mrmp/termination.hpp"
 
 namespace mrmp {
 
@@ -15,6 +16,8 @@ namespace mrmp {
 struct HybridGridParams {
   int resolution = 1;      ///< lattice points per cell along each axis (>= 1)
   double footprint = 0.5;  ///< side of the square robot footprint, in cells
+  /// Checked every lattice row when not null; when it says stop, the build throws Interrupted.
+  const Termination* termination = nullptr;
 };
 
 /// A hybrid grid roadmap with its lattice bookkeeping.
@@ -42,7 +45,8 @@ using FootprintFree = std::function<bool(double x, double y)>;
 /// - points without any edge are dropped.
 /// Vertices are numbered row-major; configurations are R2 world points (cell units, y down).
 /// Uses exact integer arithmetic; memory is proportional to the number of vertices (plus the
-/// map). Throws InputError for a resolution < 1 or a footprint that is not a multiple of 0.001.
+/// map). Throws InputError for a resolution < 1 or a footprint that is not a multiple of 0.001,
+/// and Interrupted when `params.termination` says stop.
 HybridGridRoadmap buildHybridGridRoadmap(const GridMap& map, const HybridGridParams& params);
 
 /// The same roadmap, deciding every footprint with `is_free` (for checking the exact path

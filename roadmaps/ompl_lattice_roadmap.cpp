@@ -140,6 +140,7 @@ Roadmap build(const LatticeRoadmapParams& p, LatticeChecker& check) {
   for (int ix = 0; ix < w; ++ix) pts_cur[ix] = check.point(ix, 0) ? 1 : 0;
 
   for (int iy = 0; iy < h; ++iy) {
+    throwIfStopped(p.termination, "lattice roadmap");
     const bool has_next = iy + 1 < h;
     for (int ix = 0; ix < w; ++ix) pts_next[ix] = has_next && check.point(ix, iy + 1) ? 1 : 0;
     for (int ix = 0; ix < w; ++ix) {
@@ -176,7 +177,7 @@ Roadmap build(const LatticeRoadmapParams& p, LatticeChecker& check) {
     std::swap(up_right, down_right);
     std::swap(up_left, down_left);
   }
-  return std::move(builder).build();
+  return std::move(builder).build(p.termination);
 }
 
 }  // namespace

@@ -19,6 +19,7 @@
 /// silenced).
 
 #include "mrmp/roadmap.hpp"
+#include "mrmp/termination.hpp"
 #include "roadmaps/roadmap_builder_types.hpp"
 
 namespace mrmp {
@@ -31,11 +32,14 @@ struct LatticeRoadmapParams {
   double origin_y = 0.0;         ///< world y of row 0
   double spacing = 1.0;          ///< distance between neighbouring points (> 0)
   bool eight_connected = false;  ///< also join diagonal neighbours
+  /// Checked every lattice row when not null; when it says stop, the build throws Interrupted.
+  const Termination* termination = nullptr;
 };
 
 /// Builds the lattice roadmap described above. `motion_valid` may be null: then an edge is
 /// decided by its endpoints and midpoint alone. Each motion is checked once, from the point
-/// earlier in row-major order. Throws InputError for a bad lattice shape or an empty predicate.
+/// earlier in row-major order. Throws InputError for a bad lattice shape or an empty predicate,
+/// and Interrupted when `params.termination` says stop.
 Roadmap buildOmplLatticeRoadmap(const LatticeRoadmapParams& params, const StateValidity& valid,
                                 const MotionValidity* motion_valid);
 

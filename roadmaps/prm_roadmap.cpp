@@ -304,12 +304,15 @@ Roadmap buildPrmRoadmapWith(ConfigSpace space, const ConfigBounds& bounds,
     const og::PRM& planner = *prm;
     const std::size_t wanted = params.vertices;
     const double limit = params.time_limit_s;
-    const ob::PlannerTerminationCondition done([&planner, wanted, start, limit] {
+    const Termination* termination = params.termination;
+    const ob::PlannerTerminationCondition done([&planner, wanted, start, limit, termination] {
       return planner.milestoneCount() >= wanted ||
-             std::chrono::duration<double>(Clock::now() - start).count() >= limit;
+             std::chrono::duration<double>(Clock::now() - start).count() >= limit ||
+             (termination && termination->check() != StopReason::None);
     });
     prm->growRoadmap(done);
     if (prm->milestoneCount() < wanted) {
+      throwIfStopped(termination, "PRM");
       throw InputError("PRM: time limit of " + std::to_string(limit) + " s reached with " +
                        std::to_string(prm->milestoneCount()) + " of " + std::to_string(wanted) +
                        " vertices");

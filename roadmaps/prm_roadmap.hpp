@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "mrmp/roadmap.hpp"
+#include "mrmp/termination.hpp"
 #include "roadmaps/roadmap_builder_types.hpp"
 
 namespace mrmp {
@@ -39,13 +40,17 @@ struct PrmParams {
                                ///< (translation length in x, y)
   std::uint64_t seed = 1;      ///< seed of the sampler
   double time_limit_s = 60;    ///< wall-clock budget; InputError when exceeded
+  /// Checked before every new milestone when not null; when it says stop, the build throws
+  /// Interrupted.
+  const Termination* termination = nullptr;
 };
 
 /// Builds a PRM (or PRM*) roadmap with `params.vertices` vertices in `space`, sampling x, y
 /// uniformly in `bounds` (and yaw in [-pi, pi) for SE2). Nearest neighbours use OMPL's metric:
 /// Euclidean for R2; for SE2 translation plus 0.5 |shortest yaw change| (OMPL's SE2 weights).
 /// Throws InputError for bad parameters or bounds, empty predicates, and when the time limit
-/// passes before the roadmap has all its vertices (the message says how many were reached).
+/// passes before the roadmap has all its vertices (the message says how many were reached);
+/// throws Interrupted when `params.termination` says stop first.
 Roadmap buildPrmRoadmap(ConfigSpace space, const ConfigBounds& bounds,
                         const StateValidity& state_valid, const MotionValidity& motion_valid,
                         const PrmParams& params, const EdgeTiming& timing);

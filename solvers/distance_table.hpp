@@ -10,6 +10,7 @@
 
 #include "mrmp/ids.hpp"
 #include "mrmp/roadmap.hpp"
+#include "mrmp/termination.hpp"
 
 namespace mrmp {
 
@@ -20,8 +21,10 @@ class DistanceTable {
   /// Unreachable vertices have this distance.
   static constexpr Timestep kUnreachable = kNever;
 
-  /// Computes distances to `goal` on `roadmap`.
-  DistanceTable(const Roadmap& roadmap, VertexId goal);
+  /// Computes distances to `goal` on `roadmap`. Checks `termination` (may be null) before the
+  /// first vertex and every 65536 vertices, and throws Interrupted when it says stop (a long
+  /// build on a large roadmap must not outlast the solve's deadline).
+  DistanceTable(const Roadmap& roadmap, VertexId goal, const Termination* termination = nullptr);
 
   /// The goal.
   VertexId goal() const noexcept { return goal_; }
@@ -39,8 +42,11 @@ class DistanceTable {
 /// roadmaps (a sweep reuses one cache per roadmap). Thread-safe.
 class DistanceCache {
  public:
-  /// The table of (roadmap, goal), computed on first use.
-  std::shared_ptr<const DistanceTable> get(const Roadmap& roadmap, VertexId goal);
+  /// The table of (roadmap, goal), computed on first use. A table being computed checks
+  /// `termination` (may be null) as DistanceTable does and, when stopped, is not kept: get()
+  /// throws Interrupted.
+  std::shared_ptr<const DistanceTable> get(const Roadmap& roadmap, VertexId goal,
+                                           const Termination* termination = nullptr);
   /// Number of tables held.
   std::size_t size() const;
   /// Drops every table.

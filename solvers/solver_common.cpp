@@ -24,11 +24,17 @@ SolveSession::SolveSession(const SolveInput& input, const LowLevelParams& low_le
     : input_(input), astar_(low_level), start_(std::chrono::steady_clock::now()) {
   DistanceCache& cache = input.distances ? *input.distances : own_cache_;
   distances_.reserve(input.instance.size());
-  for (const Agent& a : input.instance.agents) distances_.push_back(cache.get(*a.roadmap, a.goal));
+  try {
+    for (const Agent& a : input.instance.agents) {
+      distances_.push_back(cache.get(*a.roadmap, a.goal, &input.termination));
+    }
+  } catch (const Interrupted& e) {
+    stopped_ = e.reason();
+  }
 }
 
 bool SolveSession::goalsReachable(std::string* unreachable) const {
-  for (AgentId a = 0; a < numAgents(); ++a) {
+  for (AgentId a = 0; a < distances_.size(); ++a) {
     if (!distances_[a]->reachable(input_.instance.agents[a].start)) {
       if (unreachable) *unreachable = input_.instance.describe(a);
       return false;
@@ -39,6 +45,11 @@ bool SolveSession::goalsReachable(std::string* unreachable) const {
 
 LowLevelResult SolveSession::plan(AgentId a, const ConstraintTable& table,
                                   const ConflictAvoidanceTable* avoid) {
+  if (stopped_ != StopReason::None) {
+    LowLevelResult stopped;
+    stopped.status = LowLevelStatus::Stopped;
+    return stopped;
+  }
   const auto t0 = std::chrono::steady_clock::now();
   LowLevelResult r = astar_.search(input_.instance.roadmap(a), input_.instance.agents[a].start,
                                    *distances_[a], table, input_.termination, avoid);

@@ -21,6 +21,11 @@ SolveStatus statusFor(StopReason reason) noexcept;
 
 /// Per-solve state every solver needs: distance tables, one low-level search and the stats
 /// with their timers.
+///
+/// The distance tables are built (or taken from the input's cache) on construction, checking
+/// the input's termination: when it fires first, the remaining tables are not built, stopped()
+/// says why, and every plan() reports LowLevelStatus::Stopped at once, so a solver that handles
+/// a stopped low-level search (as every solver must) returns timeout or interrupted.
 class SolveSession {
  public:
   SolveSession(const SolveInput& input, const LowLevelParams& low_level);
@@ -30,11 +35,14 @@ class SolveSession {
   /// The input.
   const SolveInput& input() const noexcept { return input_; }
   /// Whether every agent's goal is reachable from its start (checked once, before search).
-  /// Names the first agent that cannot reach its goal through `unreachable`.
+  /// Names the first agent that cannot reach its goal through `unreachable`. Agents whose
+  /// table was not built (stopped()) count as reachable: the solve is not proven infeasible.
   bool goalsReachable(std::string* unreachable) const;
+  /// Why building the distance tables stopped, or StopReason::None when they are all built.
+  StopReason stopped() const noexcept { return stopped_; }
 
   /// Runs the low-level search for agent a against `table` (which must be reset to a's goal),
-  /// breaking ties with `avoid` when given.
+  /// breaking ties with `avoid` when given. Stopped without searching when stopped().
   LowLevelResult plan(AgentId a, const ConstraintTable& table,
                       const ConflictAvoidanceTable* avoid = nullptr);
 
@@ -57,7 +65,8 @@ class SolveSession {
   const SolveInput& input_;
   SpaceTimeAStar astar_;
   DistanceCache own_cache_;
-  std::vector<std::shared_ptr<const DistanceTable>> distances_;
+  std::vector<std::shared_ptr<const DistanceTable>> distances_;  // fewer than agents: stopped
+  StopReason stopped_ = StopReason::None;
   SolveStats stats_;
   std::chrono::steady_clock::time_point start_;
 };
