@@ -4,6 +4,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
@@ -417,8 +418,27 @@ RobotModel loadUrdf(const std::string& path, const UrdfOptions& options) {
   return parseUrdf(text.str(), path, fs::path(path).parent_path().string(), options);
 }
 
-RobotModel parseUrdf(const std::string& xml, const std::string& source_name,
-                     const std::string& base_dir, const UrdfOptions& options) {
+namespace {
+
+// `text` with control characters written as \xNN.
+std::string printable(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u >= 0x20 && u != 0x7f) {
+      out += c;
+    } else {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02x", unsigned(u));
+      out += hex;
+    }
+  }
+  return out;
+}
+
+// parseUrdf, with messages that may span lines.
+RobotModel parseUrdfText(const std::string& xml, const std::string& source_name,
+                         const std::string& base_dir, const UrdfOptions& options) {
   std::map<std::string, std::vector<int>> collision_lines;
   const std::string prepared = prepareXml(xml, source_name, collision_lines);
   urdf::ModelInterfaceSharedPtr model;
@@ -465,6 +485,25 @@ RobotModel parseUrdf(const std::string& xml, const std::string& source_name,
     throw ParseError(source_name, 0, "robot '" + result.name + "' has no collision geometry");
   }
   return result;
+}
+
+}  // namespace
+
+RobotModel parseUrdf(const std::string& xml, const std::string& source_name,
+                     const std::string& base_dir, const UrdfOptions& options) {
+  try {
+    return parseUrdfText(xml, source_name, base_dir, options);
+  } catch (const ParseError& e) {
+    // Messages quote link and robot names, attribute values and TinyXML's and urdfdom's words as
+    // written, and those may hold line breaks: a message is one line.
+    const std::string what = e.what();
+    const std::string prefix =
+        e.file() + (e.line() > 0 ? ":" + std::to_string(e.line()) : std::string()) + ": ";
+    if (what.rfind(prefix, 0) != 0) throw;
+    const std::string detail = what.substr(prefix.size());
+    if (printable(detail) == detail) throw;
+    throw ParseError(e.file(), e.line(), printable(detail));
+  }
 }
 
 }  // namespace mrmp

@@ -1,0 +1,9 @@
+<?xml version="1.0"?>
+<robot name="corpus">
+  <link name="base_link">
+    <collision>
+      <geometry>
+      </geometry>
+    </collision>
+  </link>
+</robot>

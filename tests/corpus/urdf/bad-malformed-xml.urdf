@@ -1,0 +1,5 @@
+<?xml version="1.0"?>
+<robot name="x">
+  <link name="base_link">
+    <collision>
+</robot>

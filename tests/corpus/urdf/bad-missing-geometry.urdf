@@ -1,0 +1,7 @@
+<?xml version="1.0"?>
+<robot name="corpus">
+  <link name="base_link">
+    <collision>
+    </collision>
+  </link>
+</robot>
