@@ -15,6 +15,7 @@
 #include "cli/number_checks.hpp"
 #include "cli/problem_options.hpp"
 #include "cli/process_info.hpp"
+#include "envs/plan_formats.hpp"
 #include "envs/plan_io.hpp"
 #include "mrmp/error.hpp"
 #include "mrmp/validate.hpp"
@@ -35,6 +36,8 @@ struct SolveOptions {
   double time_limit = 60.0;
   std::uint64_t node_limit = 0;
   std::string plan_out;
+  std::string paths_out;       // CBSH2-RTC/EECBS paths file
+  std::string visualizer_out;  // mapf-visualizer result file
   bool json = false;
   bool validate = true;
 };
@@ -49,6 +52,17 @@ ParamList parseParams(const std::vector<std::string>& items) {
     out.emplace_back(s.substr(0, eq), s.substr(eq + 1));
   }
   return out;
+}
+
+// What the mapf-visualizer file records about the run.
+PlanFileContext visualizerContext(const SolveOptions& o, const LoadedProblem& problem,
+                                  const SolveResult& result, const std::string& solver) {
+  PlanFileContext c;
+  c.map_file = o.problem.grid.map.empty() ? problem.name : o.problem.grid.map;
+  c.solver = solver;
+  c.comp_time_ms = result.stats.runtime_s * 1000.0;
+  c.resolution = o.problem.grid.map.empty() ? 1 : o.problem.grid.resolution;
+  return c;
 }
 
 using Clock = std::chrono::steady_clock;
@@ -110,6 +124,13 @@ int run(const SolveOptions& o) {
   }
   if (result.solved() && !o.plan_out.empty()) {
     savePlan(*problem.instance, result.solution, o.plan_out);
+  }
+  if (result.solved() && !o.paths_out.empty()) {
+    savePathsPlan(*problem.instance, result.solution, o.paths_out);
+  }
+  if (result.solved() && !o.visualizer_out.empty()) {
+    saveVisualizerPlan(*problem.instance, result.solution,
+                       visualizerContext(o, problem, result, solver->name()), o.visualizer_out);
   }
 
   const bool grid = !o.problem.grid.map.empty();
@@ -208,6 +229,12 @@ Command addSolveCommand(CLI::App& app) {
   sub->add_option("--node-limit", o->node_limit, "High-level nodes before giving up (0: none)")
       ->check(nonNegativeInteger());
   sub->add_option("-o,--plan-out", o->plan_out, "Write the plan (JSON) here");
+  sub->add_option("--output-paths", o->paths_out,
+                  "Also write the plan as CBSH2-RTC/EECBS paths ('Agent i: (row,col)->...'); grid "
+                  "maps only: cells at r = 1, lattice points (cell x r) at r > 1");
+  sub->add_option("--output-visualizer", o->visualizer_out,
+                  "Also write the plan as a mapf-visualizer result file ((x,y) per timestep); grid "
+                  "maps only: cells at r = 1, lattice points (cell x r) at r > 1");
   sub->add_flag("--json", o->json, "Print one JSON object");
   sub->add_flag("!--no-validate", o->validate, "Skip validating the solution");
   return {sub, [o] { return run(*o); }};

@@ -9,3 +9,5 @@ mrmp_add_test(cli_hostile_inputs_test SOURCES hostile_inputs_test.cpp
 add_dependencies(cli_hostile_inputs_test mrmp_cli)
 mrmp_add_test(cli_hostile_geometry_test SOURCES hostile_geometry_test.cpp)
 add_dependencies(cli_hostile_geometry_test mrmp_cli)
+mrmp_add_test(cli_plan_formats_test SOURCES plan_formats_test.cpp)
+add_dependencies(cli_plan_formats_test mrmp_cli)
