@@ -9,6 +9,7 @@ GridSetting::GridSetting(GridMap map, const GridSettings& settings, const Termin
   HybridGridParams params;
   params.resolution = settings.resolution;
   params.footprint = settings.footprint;
+  params.budget = settings.budget;
   params.termination = termination;
   grid_ = buildHybridGridRoadmap(map_, params);
   robot_ =
@@ -59,8 +60,13 @@ GridProblem loadGridProblem(const std::string& map_file, const std::string& scen
                             const GridSettings& settings, const Termination* termination) {
   GridMap map = loadMovingAiMap(map_file);
   const Scenario scen = loadMovingAiScenario(scen_file);
-  return makeGridProblem(std::make_shared<const GridSetting>(std::move(map), settings, termination),
-                         scen, agents, termination);
+  std::shared_ptr<const GridSetting> setting;
+  try {
+    setting = std::make_shared<const GridSetting>(std::move(map), settings, termination);
+  } catch (const BudgetError& e) {
+    throw BudgetError(map_file + ": " + e.what());
+  }
+  return makeGridProblem(std::move(setting), scen, agents, termination);
 }
 
 }  // namespace mrmp

@@ -26,14 +26,16 @@ struct GridSettings {
   double footprint = 0.5;                      ///< side of the square robot (cells)
   EdgeCheck edge_check = EdgeCheck::Midpoint;  ///< motion conflicts: midpoints or swept
   CollisionTolerances tolerances;
+  BuildBudget budget;  ///< size of the roadmap, checked before it is built (BudgetError)
 };
 
 /// A map with its roadmap, robot and workspace: everything that does not depend on the agents,
 /// built once and shared by every instance on that map and resolution.
 class GridSetting {
  public:
-  /// Builds the hybrid grid roadmap of `map`. Throws InputError for bad settings, and
-  /// Interrupted when `termination` (may be null; checked every lattice row) says stop.
+  /// Builds the hybrid grid roadmap of `map`. Throws InputError for bad settings, BudgetError
+  /// (before building) for a roadmap predicted over `settings.budget`, and Interrupted when
+  /// `termination` (may be null; checked every lattice row) says stop.
   GridSetting(GridMap map, const GridSettings& settings, const Termination* termination = nullptr);
 
   /// The map.
@@ -78,7 +80,7 @@ GridProblem makeGridProblem(std::shared_ptr<const GridSetting> setting, const Sc
                             int agents, const Termination* termination = nullptr);
 
 /// Loads map and scenario files and builds the problem in one go, checking `termination` (may
-/// be null) throughout.
+/// be null) throughout. A BudgetError names the map file.
 GridProblem loadGridProblem(const std::string& map_file, const std::string& scen_file, int agents,
                             const GridSettings& settings, const Termination* termination = nullptr);
 

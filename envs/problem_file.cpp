@@ -4,7 +4,9 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <set>
 
@@ -23,19 +25,43 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// `text` with control characters written as \xNN: messages are one line, and they quote keys,
+// values and yaml-cpp's own messages (which quote the character it stumbled on) as they are.
+std::string printable(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u >= 0x20 && u != 0x7f) {
+      out += c;
+    } else {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02x", unsigned(u));
+      out += hex;
+    }
+  }
+  return out;
+}
+
 // Typed access to YAML nodes with errors that name the file, line and key.
 class Reader {
  public:
   explicit Reader(std::string file) : file_(std::move(file)), dir_(fs::path(file_).parent_path()) {}
 
   [[noreturn]] void fail(const YAML::Node& at, const std::string& what) const {
-    throw ParseError(file_, at.Mark().line >= 0 ? at.Mark().line + 1 : 0, what);
+    throw ParseError(file_, at.Mark().line >= 0 ? at.Mark().line + 1 : 0, printable(what));
+  }
+  [[noreturn]] void overBudget(const YAML::Node& at, const std::string& what) const {
+    const int line = at.Mark().line >= 0 ? at.Mark().line + 1 : 0;
+    throw BudgetError(file_ + (line > 0 ? ":" + std::to_string(line) : "") + ": " +
+                      printable(what));
   }
   void keys(const YAML::Node& map, const std::string& where,
             const std::set<std::string>& known) const {
     if (!map.IsMap()) fail(map, where + " must be a mapping");
     for (const auto& kv : map) {
-      const std::string k = kv.first.as<std::string>();
+      // as<std::string>() throws YAML::BadConversion for a key like [a, b] or {a: 1}.
+      if (!kv.first.IsScalar()) fail(kv.first, "a key in " + where + " must be a string");
+      const std::string k = kv.first.Scalar();
       if (!known.count(k)) {
         std::string list;
         for (const auto& n : known) list += (list.empty() ? "" : ", ") + n;
@@ -100,6 +126,36 @@ class Reader {
   fs::path dir_;
 };
 
+// yaml-cpp keeps every entry of a mapping but answers node["key"] with the first one: a repeated
+// key would silently lose its second value. `where` names the node in messages.
+void checkUniqueKeys(const Reader& rd, const YAML::Node& node, const std::string& where,
+                     int depth = 0) {
+  if (depth > 64) rd.fail(node, where + " is nested too deeply");
+  if (node.IsMap()) {
+    std::map<std::string, int> first_line;
+    for (const auto& kv : node) {
+      if (!kv.first.IsScalar()) continue;  // rejected as an unknown key where it is read
+      const std::string& key = kv.first.Scalar();
+      const auto [it, fresh] = first_line.emplace(key, kv.first.Mark().line + 1);
+      if (!fresh) {
+        rd.fail(kv.first, "duplicate key '" + key + "' in " + where + " (first on line " +
+                              std::to_string(it->second) + ")");
+      }
+      checkUniqueKeys(rd, kv.second, depth == 0 ? key : where + "." + key, depth + 1);
+    }
+  } else if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      checkUniqueKeys(rd, node[i], where + "[" + std::to_string(i) + "]", depth + 1);
+    }
+  }
+}
+
+// A predicted count held in a double, as an integer (saturating).
+std::uint64_t toCount(double v) {
+  if (!(v < 18446744073709551615.0)) return std::numeric_limits<std::uint64_t>::max();
+  return v > 0 ? std::uint64_t(v) : 0;
+}
+
 EdgeCheck edgeCheck(const Reader& rd, const YAML::Node& n) {
   const std::string s = rd.text(n, "edge_check");
   if (s == "midpoint") return EdgeCheck::Midpoint;
@@ -144,7 +200,13 @@ Workspace readWorkspace(const Reader& rd, const YAML::Node& ws) {
       meshes.push_back(o);
     }
   }
-  return meshWorkspace(meshes, bounds);
+  try {
+    return meshWorkspace(meshes, bounds);
+  } catch (const ParseError&) {
+    throw;  // names the mesh file and line
+  } catch (const InputError& e) {
+    rd.fail(ws, e.what());  // bad bounds, pose or scale: name the problem file
+  }
 }
 
 struct RobotEntry {
@@ -158,17 +220,28 @@ struct RobotEntry {
 
 RobotProblem loadProblemFile(const std::string& path, std::optional<EdgeCheck> edge_check,
                              const Termination* termination) {
+  ProblemFileOptions options;
+  options.edge_check = edge_check;
+  options.termination = termination;
+  return loadProblemFile(path, options);
+}
+
+RobotProblem loadProblemFile(const std::string& path, const ProblemFileOptions& options) {
+  const std::optional<EdgeCheck> edge_check = options.edge_check;
+  const Termination* termination = options.termination;
+  const BuildBudget& budget = options.budget;
   const Reader rd(path);
   if (!fs::exists(path)) throw ParseError(path, 0, "cannot open file");
   YAML::Node doc;
   try {
     doc = YAML::LoadFile(path);
   } catch (const YAML::ParserException& e) {
-    throw ParseError(path, e.mark.line + 1, "malformed YAML: " + e.msg);
+    throw ParseError(path, e.mark.line + 1, "malformed YAML: " + printable(e.msg));
   } catch (const YAML::Exception& e) {
-    throw ParseError(path, 0, e.what());
+    throw ParseError(path, 0, printable(e.what()));
   }
   if (!doc || doc.IsNull()) throw ParseError(path, 0, "empty file");
+  checkUniqueKeys(rd, doc, "the problem");
   rd.keys(doc, "the problem",
           {"name", "workspace", "robots", "rotation", "roadmap", "edge_check", "tolerances"});
   const auto t0 = std::chrono::steady_clock::now();
@@ -195,11 +268,20 @@ RobotProblem loadProblemFile(const std::string& path, std::optional<EdgeCheck> e
     rd.fail(doc, "'robots' must be a non-empty list");
   }
   std::vector<RobotEntry> robots;
+  std::map<std::string, int> name_lines;
   for (const auto& r : doc["robots"]) {
     rd.keys(r, "a robot", {"name", "urdf", "start", "goal"});
     RobotEntry e;
     e.line = r.Mark().line + 1;
     e.name = r["name"] ? rd.text(r["name"], "robot name") : "robot" + std::to_string(robots.size());
+    if (printable(e.name) != e.name) {
+      rd.fail(r["name"], "robot name must not hold control characters (messages name robots)");
+    }
+    if (const auto [it, fresh] = name_lines.emplace(e.name, e.line); !fresh) {
+      rd.fail(r["name"] ? r["name"] : r, "robot name '" + e.name +
+                                             "' is used twice (first on line " +
+                                             std::to_string(it->second) + ")");
+    }
     if (!r["urdf"] || !r["start"] || !r["goal"])
       rd.fail(r, "robot " + e.name + " needs urdf, start and goal");
     e.urdf = fs::weakly_canonical(rd.file(r["urdf"], "urdf")).string();
@@ -223,9 +305,19 @@ RobotProblem loadProblemFile(const std::string& path, std::optional<EdgeCheck> e
   const bool lattice = p.roadmap_kind == "lattice";
   PrmParams prm;
   prm.termination = termination;
+  prm.budget = budget;
   prm.star = p.roadmap_kind == "prmstar";
-  if (rm["vertices"]) prm.vertices = rd.count(rm["vertices"], "roadmap.vertices");
-  if (rm["k"]) prm.k = unsigned(rd.count(rm["k"], "roadmap.k"));
+  if (rm["vertices"]) {
+    prm.vertices = rd.count(rm["vertices"], "roadmap.vertices");
+    if (prm.vertices == 0) rd.fail(rm["vertices"], "roadmap.vertices must be positive");
+  }
+  if (rm["k"]) {
+    if (prm.star) rd.fail(rm["k"], "roadmap.k is for prm roadmaps (prmstar chooses its own)");
+    const std::uint64_t k = rd.count(rm["k"], "roadmap.k");
+    if (k == 0) rd.fail(rm["k"], "roadmap.k must be positive");
+    if (k > std::numeric_limits<unsigned>::max()) rd.fail(rm["k"], "roadmap.k is too large");
+    prm.k = unsigned(k);
+  }
   if (rm["max_edge_length"])
     prm.max_edge_length = rd.number(rm["max_edge_length"], "roadmap.max_edge_length");
   if (rm["seed"]) prm.seed = rd.count(rm["seed"], "roadmap.seed");
@@ -243,14 +335,64 @@ RobotProblem loadProblemFile(const std::string& path, std::optional<EdgeCheck> e
   const Workspace& ws = p.workspace;
   LatticeRoadmapParams lp;
   lp.termination = termination;
+  lp.budget = budget;
   if (lattice) {
     lp.spacing = rm["spacing"] ? rd.positive(rm["spacing"], "roadmap.spacing") : 1.0;
     std::vector<double> origin = {ws.min_x, ws.min_y};
     if (rm["origin"]) origin = rd.numbers(rm["origin"], "roadmap.origin", 2, 2);
     lp.origin_x = origin[0];
     lp.origin_y = origin[1];
-    lp.points_x = int(std::floor((ws.max_x - lp.origin_x) / lp.spacing + 1e-9)) + 1;
-    lp.points_y = int(std::floor((ws.max_y - lp.origin_y) / lp.spacing + 1e-9)) + 1;
+  }
+
+  // Sizes against the budget, before anything is built (counted in doubles: no wrapping).
+  std::set<std::string> urdfs;
+  for (const RobotEntry& e : robots) urdfs.insert(e.urdf);
+  const std::uint64_t types = urdfs.size();
+  const std::string per_type =
+      types > 1 ? " for " + std::to_string(types) + " robot types (one roadmap each)" : "";
+  if (lattice) {
+    const YAML::Node at = rm["spacing"] ? rm["spacing"] : rm;
+    const double nx = std::floor((ws.max_x - lp.origin_x) / lp.spacing + 1e-9) + 1;
+    const double ny = std::floor((ws.max_y - lp.origin_y) / lp.spacing + 1e-9) + 1;
+    if (!(nx >= 1) || !(ny >= 1)) {
+      rd.fail(rm["origin"] ? rm["origin"] : rm, "roadmap.origin lies beyond the workspace bounds");
+    }
+    const std::uint64_t points = toCount(nx * ny * double(types));
+    if (points > budget.max_vertices) {
+      rd.overBudget(at, "roadmap.spacing " + (rm["spacing"] ? rm["spacing"].Scalar() : "1") +
+                            per_type + " gives " + aboutCount(points) +
+                            " lattice points, over the budget of " +
+                            groupThousands(budget.max_vertices));
+    }
+    if (nx >= double(std::numeric_limits<int>::max()) ||
+        ny >= double(std::numeric_limits<int>::max())) {
+      rd.fail(at, "roadmap.spacing gives too many lattice points along an axis");
+    }
+    lp.points_x = int(nx);
+    lp.points_y = int(ny);
+  } else {
+    const YAML::Node at = rm["vertices"] ? rm["vertices"] : rm;
+    const std::uint64_t vertices = saturatingMultiply(prm.vertices, types);
+    if (vertices > budget.max_vertices) {
+      rd.overBudget(
+          at, "roadmap.vertices " + groupThousands(prm.vertices) +
+                  (types > 1 ? per_type + " is " + groupThousands(vertices) +
+                                   " roadmap vertices, over the budget of " +
+                                   groupThousands(budget.max_vertices)
+                             : " is over the budget of " + groupThousands(budget.max_vertices) +
+                                   " roadmap vertices"));
+    }
+    // Each new vertex tries k neighbours; PRM* takes k = ceil(e (1 + 1/d) log n).
+    const double e_const = 2.718281828459045 * (1.0 + 1.0 / double(dim));
+    const std::uint64_t k =
+        prm.star ? std::uint64_t(std::ceil(e_const * std::log(double(prm.vertices)))) : prm.k;
+    const std::uint64_t edges = saturatingMultiply(vertices, k);
+    if (edges > budget.max_edges) {
+      rd.overBudget(prm.star || !rm["k"] ? at : rm["k"],
+                    "roadmap.vertices " + groupThousands(prm.vertices) + " with k " +
+                        std::to_string(k) + per_type + " give " + aboutCount(edges) +
+                        " roadmap edges, over the budget of " + groupThousands(budget.max_edges));
+    }
   }
 
   // One body and one roadmap per URDF file.
@@ -331,8 +473,12 @@ RobotProblem loadProblemFile(const std::string& path, std::optional<EdgeCheck> e
     }
   }
   checkInstance(p.instance);
-  p.conflicts =
-      std::make_unique<RoadmapConflictChecker>(p.instance, p.bodies, p.edge_check, termination);
+  try {
+    p.conflicts = std::make_unique<RoadmapConflictChecker>(p.instance, p.bodies, p.edge_check,
+                                                           termination, budget);
+  } catch (const BudgetError& e) {
+    throw BudgetError(rd.name() + ": " + e.what());
+  }
   p.geometry = std::make_unique<FclGeometricModel>(p.workspace, p.bodies);
 
   // Robots that collide at their starts, or at their goals, make the problem unsolvable.

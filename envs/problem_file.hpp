@@ -14,8 +14,16 @@
 #include "mrmp/geometric_model.hpp"
 #include "mrmp/instance.hpp"
 #include "mrmp/termination.hpp"
+#include "roadmaps/build_budget.hpp"
 
 namespace mrmp {
+
+/// How loadProblemFile builds a problem.
+struct ProblemFileOptions {
+  std::optional<EdgeCheck> edge_check;       ///< overrides the file's edge_check
+  BuildBudget budget;                        ///< roadmap and conflict-table sizes
+  const Termination* termination = nullptr;  ///< checked while roadmaps and tables are built
+};
 
 /// A loaded problem: the instance with its conflict model and geometry.
 struct RobotProblem {
@@ -60,7 +68,18 @@ struct RobotProblem {
 /// malformed YAML, unknown keys or bad values, and InputError (naming the robot) for a start or
 /// goal in collision, two robots colliding at their starts or goals, or a goal the roadmap does
 /// not connect to its start. Throws Interrupted when `termination` (may be null; checked while
-/// roadmaps and conflict tables are built) says stop.
+/// roadmaps and conflict tables are built) says stop. Keys are unique in every mapping and robot
+/// names in the team (a repeated one is a ParseError at its second line).
+///
+/// Sizes are checked against the options' budget before anything is built: `vertices` times the
+/// number of robot types against max_vertices and that times `k` (PRM* : its k for `vertices`)
+/// against max_edges; the lattice points of `spacing` over the bounds times the types against
+/// max_vertices; and, once the roadmaps are built, the places of the conflict tables (vertices
+/// and edge timesteps) against max_vertices. Over the budget is a BudgetError naming the file
+/// and the line of the key.
+RobotProblem loadProblemFile(const std::string& path, const ProblemFileOptions& options);
+
+/// loadProblemFile with the default budget.
 RobotProblem loadProblemFile(const std::string& path,
                              std::optional<EdgeCheck> edge_check = std::nullopt,
                              const Termination* termination = nullptr);

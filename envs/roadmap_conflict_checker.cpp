@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <unordered_map>
 
@@ -109,7 +110,8 @@ void toRows(std::vector<std::vector<std::uint32_t>>& rows, std::vector<std::uint
 
 RoadmapConflictChecker::RoadmapConflictChecker(const Instance& instance,
                                                std::vector<std::shared_ptr<const RobotBody>> bodies,
-                                               EdgeCheck edge_check, const Termination* termination)
+                                               EdgeCheck edge_check, const Termination* termination,
+                                               const BuildBudget& budget)
     : edge_check_(edge_check) {
   if (bodies.size() != instance.size()) {
     throw InputError("conflict checker: one robot body per agent expected");
@@ -130,6 +132,25 @@ RoadmapConflictChecker::RoadmapConflictChecker(const Instance& instance,
       it = types_.end() - 1;
     }
     type_of_[a] = int(it - types_.begin());
+  }
+
+  // Every place costs a few hundred bytes before any table entry: count them first.
+  std::uint64_t places = 0;
+  for (const auto& t : types_) {
+    const Roadmap& r = *t->roadmap;
+    std::uint64_t steps = 0;
+    for (EdgeId e = 0; e < r.numEdges(); ++e) steps += r.duration(e);
+    if (r.numVertices() + steps >= std::numeric_limits<std::uint32_t>::max()) {
+      throw InputError("conflict checker: a roadmap has more than 2^32 places");
+    }
+    places += 2 * (r.numVertices() + steps) - r.numEdges();
+  }
+  if (places > budget.max_vertices) {
+    const std::string of_types =
+        types_.size() == 1 ? "the roadmap" : std::to_string(types_.size()) + " roadmaps";
+    throw BudgetError("conflict tables: " + groupThousands(places) +
+                      " places (vertices and edge timesteps of " + of_types +
+                      "), over the budget of " + groupThousands(budget.max_vertices));
   }
 
   // Enumerate the places of every type, with their bounding discs.

@@ -11,6 +11,7 @@
 #include "mrmp/geometric_model.hpp"
 #include "mrmp/instance.hpp"
 #include "mrmp/termination.hpp"
+#include "roadmaps/build_budget.hpp"
 
 namespace mrmp {
 
@@ -27,12 +28,16 @@ namespace mrmp {
 /// tables. Construction cost grows with the number of places and their density.
 class RoadmapConflictChecker : public ConflictChecker {
  public:
-  /// `bodies[a]` is agent a's robot body. Throws InputError for a missing roadmap or body, and
-  /// Interrupted when `termination` (may be null; checked every few thousand places) says stop.
+  /// `bodies[a]` is agent a's robot body. Throws InputError for a missing roadmap or body,
+  /// BudgetError (before building the tables) when the places of all robot types (states and
+  /// motions: each vertex twice, each edge its duration twice) are over `budget.max_vertices`,
+  /// and Interrupted when `termination` (may be null; checked every few thousand places) says
+  /// stop.
   RoadmapConflictChecker(const Instance& instance,
                          std::vector<std::shared_ptr<const RobotBody>> bodies,
                          EdgeCheck edge_check = EdgeCheck::Midpoint,
-                         const Termination* termination = nullptr);
+                         const Termination* termination = nullptr,
+                         const BuildBudget& budget = BuildBudget{});
   ~RoadmapConflictChecker() override;
 
   std::optional<Conflict> firstConflict(const Solution& solution) const override;

@@ -1,7 +1,9 @@
 #include "roadmaps/hybrid_grid_roadmap.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -161,14 +163,44 @@ void checkParams(const GridMap& map, const HybridGridParams& params) {
   if (params.resolution < 1) {
     throw InputError("resolution must be at least 1, got " + std::to_string(params.resolution));
   }
-  if (params.resolution > 64) {
-    throw InputError("resolution " + std::to_string(params.resolution) + " is above 64");
-  }
   if (map.width() < 1 || map.height() < 1) throw InputError("empty map");
   if (!(params.footprint > 0)) throw InputError("footprint side must be positive");
+  // Sizes in 64 bits, saturating: a huge resolution must not wrap around to a small budget.
+  const std::string r = std::to_string(params.resolution);
+  const std::uint64_t vertices = estimateHybridGridVertices(map, params.resolution);
+  if (vertices > params.budget.max_vertices) {
+    throw BudgetError("resolution " + r + " gives " + aboutCount(vertices) +
+                      " roadmap vertices, over the budget of " +
+                      groupThousands(params.budget.max_vertices));
+  }
+  // The build visits every lattice point, free or not: a mostly blocked map costs more time
+  // than its vertices suggest.
+  const auto side = [&](int cells) {
+    const std::uint64_t steps =
+        saturatingMultiply(std::uint64_t(cells - 1), std::uint64_t(params.resolution));
+    return steps == std::numeric_limits<std::uint64_t>::max() ? steps : steps + 1;
+  };
+  const std::uint64_t points = saturatingMultiply(side(map.width()), side(map.height()));
+  if (points > params.budget.max_edges) {
+    throw BudgetError("resolution " + r + " visits " + aboutCount(points) +
+                      " lattice points, over the budget of " +
+                      groupThousands(params.budget.max_edges) + " lattice points (" +
+                      std::to_string(BuildBudget::kEdgesPerVertex) + " per vertex of the budget)");
+  }
+  // Half-lattice indices (2 per lattice step) are ints.
+  const std::uint64_t longest = std::max(side(map.width()), side(map.height()));
+  if (longest > std::uint64_t(std::numeric_limits<int>::max() / 2)) {
+    throw InputError("resolution " + r + " is too large for a " + std::to_string(map.width()) +
+                     " x " + std::to_string(map.height()) + " map");
+  }
 }
 
 }  // namespace
+
+std::uint64_t estimateHybridGridVertices(const GridMap& map, int resolution) {
+  const auto r = std::uint64_t(std::max(resolution, 0));
+  return saturatingMultiply(std::uint64_t(map.numPassable()), saturatingMultiply(r, r));
+}
 
 HybridGridRoadmap buildHybridGridRoadmap(const GridMap& map, const HybridGridParams& params) {
   checkParams(map, params);

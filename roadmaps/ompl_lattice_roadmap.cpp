@@ -107,6 +107,12 @@ void checkParams(const LatticeRoadmapParams& p, const StateValidity& valid) {
   if (std::int64_t(p.points_x) * p.points_y >= std::int64_t(std::numeric_limits<VertexId>::max())) {
     throw InputError("lattice roadmap: too many lattice points");
   }
+  const auto points = std::uint64_t(p.points_x) * std::uint64_t(p.points_y);
+  if (points > p.budget.max_vertices) {
+    throw BudgetError("lattice roadmap: " + groupThousands(points) +
+                      " lattice points, over the budget of " +
+                      groupThousands(p.budget.max_vertices));
+  }
   if (!(p.spacing > 0.0) || !std::isfinite(p.spacing)) {
     throw InputError("lattice roadmap: spacing must be positive and finite");
   }

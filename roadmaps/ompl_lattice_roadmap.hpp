@@ -20,6 +20,7 @@
 
 #include "mrmp/roadmap.hpp"
 #include "mrmp/termination.hpp"
+#include "roadmaps/build_budget.hpp"
 #include "roadmaps/roadmap_builder_types.hpp"
 
 namespace mrmp {
@@ -32,6 +33,7 @@ struct LatticeRoadmapParams {
   double origin_y = 0.0;         ///< world y of row 0
   double spacing = 1.0;          ///< distance between neighbouring points (> 0)
   bool eight_connected = false;  ///< also join diagonal neighbours
+  BuildBudget budget;            ///< lattice points against max_vertices, checked up front
   /// Checked every lattice row when not null; when it says stop, the build throws Interrupted.
   const Termination* termination = nullptr;
 };
@@ -39,6 +41,7 @@ struct LatticeRoadmapParams {
 /// Builds the lattice roadmap described above. `motion_valid` may be null: then an edge is
 /// decided by its endpoints and midpoint alone. Each motion is checked once, from the point
 /// earlier in row-major order. Throws InputError for a bad lattice shape or an empty predicate,
+/// BudgetError (before building) for more lattice points than `params.budget.max_vertices`,
 /// and Interrupted when `params.termination` says stop.
 Roadmap buildOmplLatticeRoadmap(const LatticeRoadmapParams& params, const StateValidity& valid,
                                 const MotionValidity* motion_valid);

@@ -184,6 +184,22 @@ void checkInputs(ConfigSpace space, const ConfigBounds& b, const StateValidity& 
   if (params.vertices > std::size_t(std::numeric_limits<VertexId>::max() - 1)) {
     throw InputError("PRM: too many vertices requested");
   }
+  if (params.vertices > params.budget.max_vertices) {
+    throw BudgetError("PRM: " + groupThousands(params.vertices) + " vertices, over the budget of " +
+                      groupThousands(params.budget.max_vertices));
+  }
+  // Each new milestone tries k neighbours; PRM* k = ceil(e (1 + 1/d) log n).
+  const double d = configDimension(space);
+  const std::uint64_t k =
+      params.star ? std::uint64_t(std::ceil(2.718281828459045 * (1.0 + 1.0 / d) *
+                                            std::log(std::max<double>(double(params.vertices), 1))))
+                  : params.k;
+  const std::uint64_t edges = saturatingMultiply(params.vertices, k);
+  if (edges > params.budget.max_edges) {
+    throw BudgetError("PRM: " + groupThousands(params.vertices) + " vertices with k " +
+                      std::to_string(k) + " give " + aboutCount(edges) +
+                      " edges, over the budget of " + groupThousands(params.budget.max_edges));
+  }
   if (params.vertices < required) {
     throw InputError("PRM: " + std::to_string(required) +
                      " required configurations do not fit in a roadmap of " +

@@ -27,6 +27,7 @@
 
 #include "mrmp/roadmap.hpp"
 #include "mrmp/termination.hpp"
+#include "roadmaps/build_budget.hpp"
 #include "roadmaps/roadmap_builder_types.hpp"
 
 namespace mrmp {
@@ -40,6 +41,7 @@ struct PrmParams {
                                ///< (translation length in x, y)
   std::uint64_t seed = 1;      ///< seed of the sampler
   double time_limit_s = 60;    ///< wall-clock budget; InputError when exceeded
+  BuildBudget budget;          ///< vertices and vertices * k (PRM*: its k), checked up front
   /// Checked before every new milestone when not null; when it says stop, the build throws
   /// Interrupted.
   const Termination* termination = nullptr;
@@ -48,7 +50,8 @@ struct PrmParams {
 /// Builds a PRM (or PRM*) roadmap with `params.vertices` vertices in `space`, sampling x, y
 /// uniformly in `bounds` (and yaw in [-pi, pi) for SE2). Nearest neighbours use OMPL's metric:
 /// Euclidean for R2; for SE2 translation plus 0.5 |shortest yaw change| (OMPL's SE2 weights).
-/// Throws InputError for bad parameters or bounds, empty predicates, and when the time limit
+/// Throws InputError for bad parameters or bounds, empty predicates, BudgetError (before
+/// sampling) for a roadmap over `params.budget`, and InputError when the time limit
 /// passes before the roadmap has all its vertices (the message says how many were reached);
 /// throws Interrupted when `params.termination` says stop first.
 Roadmap buildPrmRoadmap(ConfigSpace space, const ConfigBounds& bounds,

@@ -33,6 +33,27 @@ class ProblemFile : public ::testing::Test {
     std::ofstream(p) << text;
     return p;
   }
+  // Loading `text` throws a ParseError at `line` whose message contains `needle`.
+  void expectParseError(const std::string& text, int line, const std::string& needle,
+                        const ProblemFileOptions& options = {}) {
+    try {
+      loadProblemFile(write(text), options);
+      ADD_FAILURE() << "no error for: " << needle;
+    } catch (const ParseError& e) {
+      EXPECT_EQ(e.line(), line) << e.what();
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  }
+  // Loading `text` throws a BudgetError whose message contains `needle`.
+  void expectOverBudget(const std::string& text, const std::string& needle,
+                        const ProblemFileOptions& options = {}) {
+    try {
+      loadProblemFile(write(text), options);
+      ADD_FAILURE() << "no error for: " << needle;
+    } catch (const BudgetError& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  }
   fs::path dir_;
 };
 
@@ -133,6 +154,96 @@ TEST_F(ProblemFile, ErrorsNameFileLineAndRobot) {
                              "rotation: false\nroadmap: {kind: lattice, spacing: 1.0, origin: "
                              "[0.5, 0.5]}\n";
   EXPECT_NO_THROW(loadProblemFile(write(walled)));  // joined through the passage at (2, 1)
+}
+
+// yaml-cpp keeps both entries of a repeated key and answers lookups with the first: the second
+// value would be dropped without a word.
+TEST_F(ProblemFile, RepeatedKeysAndRobotNamesAreErrorsAtTheSecondOne) {
+  const std::string ws = "workspace: {bounds: [0, 0, 6, 6]}\n";
+  const std::string disc = robot("d", "disc.urdf", "[1, 1, 0]", "[5, 5, 0]");
+  const std::string prm = "roadmap: {kind: prm, vertices: 60}\n";
+  expectParseError(ws + "robots:\n" + disc + prm + "edge_check: swept\nedge_check: midpoint\n", 6,
+                   "duplicate key 'edge_check' in the problem (first on line 5)");
+  expectParseError(ws + "robots:\n" + disc + "roadmap:\n  kind: prm\n  vertices: 60\n  k: 4\n" +
+                       "  vertices: 80\n",
+                   8, "duplicate key 'vertices' in roadmap (first on line 6)");
+  const std::string urdf = (kRoot / "robots/models/disc.urdf").string();
+  expectParseError(ws + "robots:\n  - name: d\n    urdf: " + urdf +
+                       "\n    start: [1, 1, 0]\n    goal: [5, 5, 0]\n    start: [2, 2, 0]\n" + prm,
+                   7, "duplicate key 'start' in robots[0] (first on line 5)");
+  expectParseError(
+      "workspace:\n  bounds: [0, 0, 6, 6]\n  bounds: [0, 0, 9, 9]\nrobots:\n" + disc + prm, 3,
+      "duplicate key 'bounds' in workspace (first on line 2)");
+  expectParseError(
+      ws + "robots:\n" + disc + robot("d", "disc.urdf", "[5, 1, 0]", "[1, 5, 0]") + prm, 4,
+      "robot name 'd' is used twice (first on line 3)");
+  // Unnamed robots are robot0, robot1...: a given name may not take one of those.
+  expectParseError(ws + "robots:\n  - {urdf: " + urdf + ", start: [1, 1, 0], goal: [5, 5, 0]}\n" +
+                       robot("robot0", "disc.urdf", "[5, 1, 0]", "[1, 5, 0]") + prm,
+                   4, "robot name 'robot0' is used twice");
+}
+
+TEST_F(ProblemFile, AbsurdRoadmapValuesAreErrorsAtTheirLine) {
+  const std::string ws = "workspace: {bounds: [0, 0, 6, 6]}\n";
+  const std::string disc = robot("d", "disc.urdf", "[1, 1, 0]", "[5, 5, 0]");
+  expectParseError(ws + "robots:\n" + disc + "roadmap:\n  kind: prm\n  vertices: 0\n", 6,
+                   "roadmap.vertices must be positive");
+  expectParseError(ws + "robots:\n" + disc + "roadmap:\n  kind: prm\n  k: 0\n", 6,
+                   "roadmap.k must be positive");
+  expectParseError(ws + "robots:\n" + disc + "roadmap:\n  kind: prm\n  k: 4294967296\n", 6,
+                   "roadmap.k is too large");  // was truncated to 0
+  expectParseError(ws + "robots:\n" + disc + "roadmap:\n  kind: prmstar\n  k: 5\n", 6,
+                   "roadmap.k is for prm roadmaps");
+  const std::string flat = ws + "rotation: false\nrobots:\n" +
+                           robot("d", "disc.urdf", "[1, 1]", "[5, 5]") +
+                           "roadmap:\n  kind: lattice\n";
+  expectParseError(flat + "  spacing: .nan\n", 7, "roadmap.spacing must be finite");
+  expectParseError(flat + "  spacing: -1\n", 7, "roadmap.spacing must be positive");
+  expectParseError(flat + "  origin: [7, 0]\n", 7, "roadmap.origin lies beyond the workspace");
+}
+
+// Sizes are predicted from the file and checked before any roadmap or table is built.
+TEST_F(ProblemFile, RoadmapsOverTheBudgetAreErrorsBeforeBuilding) {
+  const std::string ws = "workspace: {bounds: [0, 0, 10, 10]}\n";
+  const std::string disc = robot("d", "disc.urdf", "[1, 1, 0]", "[9, 9, 0]");
+  expectOverBudget(ws + "robots:\n" + disc + "roadmap:\n  kind: prm\n  vertices: 1000000000\n",
+                   "problem.yaml:6: roadmap.vertices 1,000,000,000 is over the budget of "
+                   "20,000,000 roadmap vertices");
+  expectOverBudget(
+      ws + "robots:\n" + disc + "roadmap:\n  kind: prm\n  vertices: 1000000\n" + "  k: 500\n",
+      "problem.yaml:7: roadmap.vertices 1,000,000 with k 500 give about "
+      "500,000,000 roadmap edges, over the budget of 200,000,000");
+  // One roadmap per robot type.
+  expectOverBudget(ws + "robots:\n" + disc + robot("c", "car.urdf", "[5, 5, 0]", "[2, 8, 0]") +
+                       "roadmap: {kind: prm, vertices: 12000000, k: 1}\n",
+                   "problem.yaml:5: roadmap.vertices 12,000,000 for 2 robot types (one roadmap "
+                   "each) is 24,000,000 roadmap vertices, over the budget of 20,000,000");
+  ProblemFileOptions small;
+  small.budget = BuildBudget::forVertices(100);
+  expectOverBudget(ws + "robots:\n" + disc + "roadmap: {kind: prmstar, vertices: 101}\n",
+                   "roadmap.vertices 101 is over the budget of 100", small);
+  const std::string flat = ws + "rotation: false\nrobots:\n" +
+                           robot("d", "disc.urdf", "[1, 1]", "[9, 9]") +
+                           "roadmap:\n  kind: lattice\n";
+  expectOverBudget(flat + "  spacing: 1e-9\n",
+                   "problem.yaml:7: roadmap.spacing 1e-9 gives more than");  // 1e20 points
+  expectOverBudget(flat + "  spacing: 0.5\n",
+                   "roadmap.spacing 0.5 gives about 441 lattice points, over the budget of 100",
+                   small);
+}
+
+// A PRM within the budget whose slow edges give the conflict tables too many places.
+TEST_F(ProblemFile, ConflictTablesOverTheBudgetAreErrorsBeforeBuildingThem) {
+  const std::string text = "workspace: {bounds: [0, 0, 10, 10]}\nrobots:\n" +
+                           robot("d", "disc.urdf", "[1, 1, 0]", "[9, 9, 0]") +
+                           "roadmap: {kind: prm, vertices: 100, k: 10, speed: 0.01}\n";
+  ProblemFileOptions small;
+  small.budget = BuildBudget::forVertices(20000);
+  expectOverBudget(text, "problem.yaml: conflict tables: ", small);
+  expectOverBudget(text,
+                   "places (vertices and edge timesteps of the roadmap), over the budget of "
+                   "20,000",
+                   small);
 }
 
 // The lattice roadmap built through OMPL's state validity (FCL footprint checks through the

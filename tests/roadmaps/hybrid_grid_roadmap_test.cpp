@@ -2,8 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -111,6 +113,55 @@ TEST(HybridGridRoadmap, BadParametersAreErrors) {
   p.resolution = 1;
   p.footprint = 0.12345;
   EXPECT_THROW(buildHybridGridRoadmap(m, p), InputError);
+}
+
+// The size is predicted from the map and the resolution and checked before anything is built.
+TEST(HybridGridRoadmap, SizesOverTheBudgetAreErrorsBeforeBuilding) {
+  const GridMap open(256, 256);
+  EXPECT_EQ(estimateHybridGridVertices(open, 64), 268435456u);
+  HybridGridParams p;
+  p.resolution = 64;
+  try {
+    buildHybridGridRoadmap(open, p);
+    ADD_FAILURE() << "no error";
+  } catch (const BudgetError& e) {
+    EXPECT_STREQ(e.what(),
+                 "resolution 64 gives about 268,435,456 roadmap vertices, over the budget of "
+                 "20,000,000");
+  }
+  // passable * r^2 does not fit in 64 bits: saturated, not wrapped to a small count.
+  p.resolution = std::numeric_limits<int>::max();
+  EXPECT_EQ(estimateHybridGridVertices(open, p.resolution),
+            std::numeric_limits<std::uint64_t>::max());
+  try {
+    buildHybridGridRoadmap(GridMap(4, 4), p);
+    ADD_FAILURE() << "no error";
+  } catch (const BudgetError& e) {
+    EXPECT_NE(std::string(e.what()).find("gives more than 18,446,744,073,709,551,614"),
+              std::string::npos)
+        << e.what();
+  }
+  // Within a budget, the build goes ahead (r = 65 was refused outright before).
+  p.resolution = 65;
+  p.budget = BuildBudget::forVertices(16 * 65 * 65);
+  EXPECT_EQ(buildHybridGridRoadmap(GridMap(4, 4), p).roadmap->numVertices(), 196u * 196u);
+  p.budget = BuildBudget::forVertices(16 * 65 * 65 - 1);
+  EXPECT_THROW(buildHybridGridRoadmap(GridMap(4, 4), p), BudgetError);
+  // A mostly blocked map: few vertices, but the build visits every lattice point.
+  GridMap walled(100, 100);
+  for (int y = 0; y < 100; ++y) {
+    for (int x = 0; x < 100; ++x) walled.setBlocked(x, y, x > 1 || y > 1);
+  }
+  p.resolution = 4;
+  p.budget = BuildBudget::forVertices(1000);
+  try {
+    buildHybridGridRoadmap(walled, p);
+    ADD_FAILURE() << "no error";
+  } catch (const BudgetError& e) {
+    EXPECT_STREQ(e.what(),
+                 "resolution 4 visits about 157,609 lattice points, over the budget of 10,000 "
+                 "lattice points (10 per vertex of the budget)");
+  }
 }
 
 TEST(HybridGridRoadmap, ExactPathEqualsFclOnHandMadeMaps) {

@@ -352,6 +352,35 @@ TEST(PrmRoadmap, TimeLimitAndBadParametersAreInputErrors) {
   EXPECT_EQ(build(kBounds, prm(0, 1), timing).numVertices(), 0u);
 }
 
+// Sizes over the budget fail before sampling (a billion vertices would run into the time limit).
+TEST(PrmRoadmap, SizesOverTheBudgetAreErrorsBeforeSampling) {
+  const EdgeTiming timing;
+  const auto build = [&](const PrmParams& params) {
+    return buildPrmRoadmap(ConfigSpace::R2, kBounds, kAlwaysValid, kAlwaysMotion, params, timing);
+  };
+  try {
+    build(prm(1000000000, 1));
+    FAIL() << "expected BudgetError";
+  } catch (const BudgetError& e) {
+    EXPECT_STREQ(e.what(), "PRM: 1,000,000,000 vertices, over the budget of 20,000,000");
+  }
+  PrmParams p = prm(100, 1, 50);
+  p.budget = BuildBudget::forVertices(400);  // 4,000 edges
+  try {
+    build(p);
+    FAIL() << "expected BudgetError";
+  } catch (const BudgetError& e) {
+    EXPECT_STREQ(e.what(),
+                 "PRM: 100 vertices with k 50 give about 5,000 edges, over the budget "
+                 "of 4,000");
+  }
+  p.k = 40;
+  EXPECT_EQ(build(p).numVertices(), 100u);
+  p.star = true;  // k = ceil(e (1 + 1/2) log 100) = 19
+  p.budget = BuildBudget::forVertices(100);
+  EXPECT_THROW(build(p), BudgetError);
+}
+
 // ---- lattice roadmap through OMPL ----
 
 GridMap parseRows(const std::vector<std::string>& rows) {
@@ -494,6 +523,24 @@ TEST(OmplLatticeRoadmap, BadParametersAreInputErrors) {
   EXPECT_THROW(buildOmplLatticeRoadmap(p, kAlwaysValid, nullptr), InputError);
   p.origin_x = 0.0;
   EXPECT_THROW(buildOmplLatticeRoadmap(p, StateValidity{}, nullptr), InputError);
+}
+
+TEST(OmplLatticeRoadmap, MorePointsThanTheBudgetIsAnErrorBeforeBuilding) {
+  LatticeRoadmapParams p;
+  p.points_x = 40000;
+  p.points_y = 40000;
+  try {
+    buildOmplLatticeRoadmap(p, kAlwaysValid, nullptr);
+    FAIL() << "expected BudgetError";
+  } catch (const BudgetError& e) {
+    EXPECT_STREQ(e.what(),
+                 "lattice roadmap: 1,600,000,000 lattice points, over the budget of 20,000,000");
+  }
+  p.points_x = p.points_y = 10;
+  p.budget = BuildBudget::forVertices(100);
+  EXPECT_EQ(buildOmplLatticeRoadmap(p, kAlwaysValid, nullptr).numVertices(), 100u);
+  p.budget = BuildBudget::forVertices(99);
+  EXPECT_THROW(buildOmplLatticeRoadmap(p, kAlwaysValid, nullptr), BudgetError);
 }
 
 }  // namespace
