@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
+#include "cli/grid_options.hpp"
 #include "cli/number_checks.hpp"
 #include "cli/process_info.hpp"
 #include "envs/movingai.hpp"
@@ -31,6 +32,7 @@ struct RoadmapOptions {
   std::string maps_dir;
   std::vector<int> resolutions;
   double footprint = 0.5;
+  std::size_t max_vertices = BuildBudget::kDefaultMaxVertices;
   std::string checker = "exact";
   std::string expect;
   std::string save;
@@ -43,20 +45,25 @@ struct Built {
   double seconds = 0.0;
 };
 
-Built buildOne(const GridMap& map, int r, const RoadmapOptions& o) {
+Built buildOne(const GridMap& map, const std::string& file, int r, const RoadmapOptions& o) {
   HybridGridParams params;
   params.resolution = r;
   params.footprint = o.footprint;
+  params.budget = BuildBudget::forVertices(o.max_vertices);
   const auto t0 = std::chrono::steady_clock::now();
   Built b;
-  if (o.checker == "exact") {
-    b.roadmap = buildHybridGridRoadmap(map, params);
-  } else {
-    const Workspace ws = gridWorkspace(map);
-    const RobotBody robot = RobotBody::square(o.footprint);
-    b.roadmap = buildHybridGridRoadmap(map, params, [&](double x, double y) {
-      return !ws.obstacles->collides(robot.obstacleBody(), Pose2{x, y, 0.0});
-    });
+  try {
+    if (o.checker == "exact") {
+      b.roadmap = buildHybridGridRoadmap(map, params);
+    } else {
+      const Workspace ws = gridWorkspace(map);
+      const RobotBody robot = RobotBody::square(o.footprint);
+      b.roadmap = buildHybridGridRoadmap(map, params, [&](double x, double y) {
+        return !ws.obstacles->collides(robot.obstacleBody(), Pose2{x, y, 0.0});
+      });
+    }
+  } catch (const BudgetError& e) {
+    throw InputError(file + ": " + budgetMessage(e));
   }
   b.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return b;
@@ -104,7 +111,7 @@ std::map<std::pair<std::string, int>, long long> readExpected(const std::string&
 int runSingle(const RoadmapOptions& o) {
   const GridMap map = loadMovingAiMap(o.map);
   const int r = o.resolutions.empty() ? 1 : o.resolutions.front();
-  const Built b = buildOne(map, r, o);
+  const Built b = buildOne(map, o.map, r, o);
   const Roadmap& rm = *b.roadmap.roadmap;
   const std::size_t peak = peakRssBytes();
   if (!o.save.empty()) saveRoadmap(rm, o.save);
@@ -158,7 +165,7 @@ int runDirectory(const RoadmapOptions& o) {
   for (const auto& f : files) {
     const GridMap map = loadMovingAiMap(f.string());
     for (int r : rs) {
-      const Built b = buildOne(map, r, o);
+      const Built b = buildOne(map, f.string(), r, o);
       const auto v = static_cast<long long>(b.roadmap.roadmap->numVertices());
       const auto it = expected.find({map.name(), r});
       std::string verdict;
@@ -212,10 +219,11 @@ Command addRoadmapCommand(CLI::App& app) {
   map_opt->excludes(dir_opt);
   sub->add_option("-r,--resolution", o->resolutions,
                   "Lattice points per cell (repeatable with --maps-dir; default 1, or 1 2 4)")
-      ->check(integerIn(1, 64));
+      ->check(integerAtLeast(1));
   sub->add_option("--footprint", o->footprint, "Side of the square robot, in cells")
       ->check(numberIn(0.0, 1.0, true))
       ->capture_default_str();
+  addMaxVerticesOption(*sub, o->max_vertices);
   sub->add_option("--checker", o->checker,
                   "Footprint clearance: exact (integer arithmetic) or fcl (the geometry module)")
       ->check(CLI::IsMember({"exact", "fcl"}))

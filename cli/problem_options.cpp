@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <set>
+#include <utility>
 
 #include "mrmp/error.hpp"
 
@@ -12,17 +13,38 @@ void addProblemOptions(CLI::App& app, ProblemOptions& o) {
   app.add_option("--problem", o.problem,
                  "Problem file (YAML: workspace, URDF robots, roadmap) instead of --map/--scen")
       ->check(CLI::ExistingFile);
-  app.callback([&app, &o] { o.edge_check_given = app.count("--edge-check") > 0; });
 }
 
-LoadedProblem loadProblem(const ProblemOptions& o, const Termination* termination) {
+namespace {
+
+bool given(const CLI::Option* option) { return option != nullptr && option->count() > 0; }
+
+// Options of MovingAI instances that a problem file decides itself: an error, not ignored.
+void checkProblemFileOptions(const GridOptions& g) {
+  const std::pair<const CLI::Option*, const char*> rules[] = {
+      {g.map_option, "--map does not apply to --problem (the problem file names its workspace)"},
+      {g.scen_option, "--scen does not apply to --problem (the problem file lists its robots)"},
+      {g.agents_option, "--agents does not apply to --problem (the problem file lists its robots)"},
+      {g.resolution_option,
+       "--resolution does not apply to --problem (the problem file sets its roadmap)"},
+      {g.footprint_option,
+       "--footprint does not apply to --problem (the problem file's URDF robots have their own "
+       "shapes)"},
+  };
+  for (const auto& [option, message] : rules) {
+    if (given(option)) throw InputError(message);
+  }
+}
+
+LoadedProblem load(const ProblemOptions& o, const Termination* termination) {
   LoadedProblem p;
-  const bool grid = !o.grid.map.empty() || !o.grid.scen.empty() || o.grid.agents > 0;
   if (!o.problem.empty()) {
-    if (grid) throw InputError("give either --problem or --map/--scen/--agents, not both");
-    std::optional<EdgeCheck> check;
-    if (o.edge_check_given) check = parseEdgeCheck(o.grid.edge_check);
-    p.robots = std::make_shared<RobotProblem>(loadProblemFile(o.problem, check, termination));
+    checkProblemFileOptions(o.grid);
+    ProblemFileOptions options;
+    if (given(o.grid.edge_check_option)) options.edge_check = parseEdgeCheck(o.grid.edge_check);
+    options.budget = BuildBudget::forVertices(o.grid.max_vertices);
+    options.termination = termination;
+    p.robots = std::make_shared<RobotProblem>(loadProblemFile(o.problem, options));
     p.name = p.robots->name;
     p.instance = &p.robots->instance;
     p.conflicts = p.robots->conflicts.get();
@@ -51,6 +73,16 @@ LoadedProblem loadProblem(const ProblemOptions& o, const Termination* terminatio
   p.resolution = o.grid.resolution;
   p.vertices = p.grid->setting->roadmap()->numVertices();
   return p;
+}
+
+}  // namespace
+
+LoadedProblem loadProblem(const ProblemOptions& o, const Termination* termination) {
+  try {
+    return load(o, termination);
+  } catch (const BudgetError& e) {
+    throw InputError(budgetMessage(e));
+  }
 }
 
 }  // namespace mrmp::cli

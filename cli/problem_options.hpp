@@ -17,7 +17,6 @@ namespace mrmp::cli {
 struct ProblemOptions {
   GridOptions grid;
   std::string problem;
-  bool edge_check_given = false;
 };
 
 /// A loaded problem of either kind, seen through the core interfaces.
@@ -35,10 +34,13 @@ struct LoadedProblem {
   std::shared_ptr<RobotProblem> robots;
 };
 
-/// Registers --map/--scen/--agents/--resolution/--footprint/--edge-check and --problem.
+/// Registers --map/--scen/--agents/--resolution/--footprint/--edge-check/--max-vertices and
+/// --problem.
 void addProblemOptions(CLI::App& app, ProblemOptions& options);
 
-/// Loads the problem the options name. Throws InputError when neither or both kinds are given,
+/// Loads the problem the options name. Throws InputError when neither kind is given, when an
+/// option of the MovingAI kind (--map, --scen, --agents, --resolution, --footprint) is given with
+/// --problem, and for a build over the --max-vertices budget (the message names the option);
 /// and Interrupted when `termination` (may be null) says stop while roadmaps and conflict
 /// tables are built.
 LoadedProblem loadProblem(const ProblemOptions& options, const Termination* termination = nullptr);

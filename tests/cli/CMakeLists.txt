@@ -4,6 +4,8 @@ mrmp_add_test(cli_solve_test SOURCES solve_test.cpp LIBS nlohmann_json::nlohmann
 add_dependencies(cli_solve_test mrmp_cli)
 mrmp_add_test(cli_time_limit_test SOURCES time_limit_test.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(cli_time_limit_test mrmp_cli)
+mrmp_add_test(cli_option_rules_test SOURCES option_rules_test.cpp)
+add_dependencies(cli_option_rules_test mrmp_cli)
 mrmp_add_test(cli_hostile_inputs_test SOURCES hostile_inputs_test.cpp
               LIBS nlohmann_json::nlohmann_json)
 add_dependencies(cli_hostile_inputs_test mrmp_cli)
