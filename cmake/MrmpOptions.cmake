@@ -15,3 +15,16 @@ function(mrmp_add_library name)
   target_link_libraries(mrmp_${name} PUBLIC ${ARG_DEPS} PRIVATE mrmp::warnings ${ARG_PRIVATE_DEPS})
   set_target_properties(mrmp_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endfunction()
+
+# MRMP_FUZZ: the libFuzzer targets of fuzz/ (clang only). Every project library is then built
+# with coverage instrumentation and AddressSanitizer + UndefinedBehaviorSanitizer (any UB report
+# aborts, so the fuzzer records it as a crash).
+option(MRMP_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
+if(MRMP_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "MRMP_FUZZ needs clang: CC=clang CXX=clang++ cmake -DMRMP_FUZZ=ON ...")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()

@@ -35,7 +35,7 @@ namespace fs = std::filesystem;
 const fs::path kCorpus = fs::path(MRMP_SOURCE_DIR) / "tests" / "corpus";
 
 /// The corpus folders, each read by one loader.
-const std::vector<std::string> kFormats = {"map", "scen", "urdf", "plan", "results"};
+const std::vector<std::string> kFormats = {"map", "scen", "problem", "urdf", "plan", "results"};
 
 /// One line of a manifest: `file kind line text`.
 struct Entry {
