@@ -37,6 +37,8 @@ struct RoadmapOptions {
   std::string expect;
   std::string save;
   std::string graphml;
+  std::string out;   // roadmap file, GraphML for .graphml/.xml
+  std::string load;  // a roadmap file (either format) instead of a map
   bool json = false;
 };
 
@@ -108,6 +110,45 @@ std::map<std::pair<std::string, int>, long long> readExpected(const std::string&
   return out;
 }
 
+// GraphML for a .graphml or .xml file, mrmp's roadmap format otherwise.
+void writeRoadmapFile(const Roadmap& roadmap, const std::string& file) {
+  const std::string ext = std::filesystem::path(file).extension().string();
+  if (ext == ".graphml" || ext == ".xml") {
+    exportGraphMl(roadmap, file);
+  } else {
+    saveRoadmap(roadmap, file);
+  }
+}
+
+// A roadmap file (mrmp's format or GraphML): its size, and a copy with --out.
+int runLoaded(const RoadmapOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const Roadmap rm = loadRoadmapFile(o.load);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!o.out.empty()) writeRoadmapFile(rm, o.out);
+  const char* space = rm.space() == ConfigSpace::SE2 ? "SE2" : "R2";
+  if (o.json) {
+    nlohmann::json j;
+    j["file"] = o.load;
+    j["space"] = space;
+    j["vertices"] = rm.numVertices();
+    j["edges"] = rm.numEdges() / 2;
+    j["lattice"] = rm.lattice().has_value();
+    j["max_duration"] = rm.maxDuration();
+    j["load_time_s"] = seconds;
+    std::cout << j.dump() << "\n";
+  } else {
+    std::cout << "file           " << o.load << "\n"
+              << "space          " << space << (rm.lattice() ? " (lattice)" : "") << "\n"
+              << "vertices       " << rm.numVertices() << "\n"
+              << "edges          " << rm.numEdges() / 2 << " (undirected, longest "
+              << rm.maxDuration() << " timesteps)\n"
+              << "load time      " << std::fixed << std::setprecision(3) << seconds << " s\n";
+  }
+  return kExitOk;
+}
+
 int runSingle(const RoadmapOptions& o) {
   const GridMap map = loadMovingAiMap(o.map);
   const int r = o.resolutions.empty() ? 1 : o.resolutions.front();
@@ -116,6 +157,7 @@ int runSingle(const RoadmapOptions& o) {
   const std::size_t peak = peakRssBytes();
   if (!o.save.empty()) saveRoadmap(rm, o.save);
   if (!o.graphml.empty()) exportGraphMl(rm, o.graphml);
+  if (!o.out.empty()) writeRoadmapFile(rm, o.out);
   if (o.json) {
     nlohmann::json j;
     j["map"] = map.name();
@@ -233,16 +275,31 @@ Command addRoadmapCommand(CLI::App& app) {
                   "(exit 1 on any mismatch)");
   sub->add_option("--save", o->save, "With --map: write the roadmap in mrmp's roadmap format");
   sub->add_option("--graphml", o->graphml, "With --map: export the roadmap as GraphML");
+  sub->add_option("--out", o->out,
+                  "With --map or --load: write the roadmap here, as GraphML for a .graphml or .xml "
+                  "file and in mrmp's roadmap format otherwise");
+  sub->add_option("--load", o->load,
+                  "Read a roadmap file (mrmp's format or GraphML, told apart by content) instead "
+                  "of building one; prints its size (--out converts it)")
+      ->check(CLI::ExistingFile)
+      ->excludes(map_opt)
+      ->excludes(dir_opt);
   sub->add_flag("--json", o->json, "Print JSON");
   return {sub, [o]() {
+            if (!o->load.empty()) {
+              if (!o->save.empty() || !o->graphml.empty() || !o->expect.empty()) {
+                throw InputError("roadmap: --load takes --out, not --save, --graphml or --expect");
+              }
+              return runLoaded(*o);
+            }
             if (o->map.empty() && o->maps_dir.empty()) {
-              throw InputError("roadmap: give --map FILE or --maps-dir DIR");
+              throw InputError("roadmap: give --map FILE, --maps-dir DIR or --load FILE");
             }
             if (!o->map.empty() && o->resolutions.size() > 1) {
               throw InputError("roadmap: --map takes a single --resolution");
             }
-            if ((!o->save.empty() || !o->graphml.empty()) && o->map.empty()) {
-              throw InputError("roadmap: --save and --graphml need --map");
+            if ((!o->save.empty() || !o->graphml.empty() || !o->out.empty()) && o->map.empty()) {
+              throw InputError("roadmap: --save, --graphml and --out need --map");
             }
             if (!o->expect.empty() && o->maps_dir.empty()) {
               throw InputError("roadmap: --expect needs --maps-dir");

@@ -316,6 +316,7 @@ Roadmap loadRoadmap(const std::string& path) {
 }
 
 void exportGraphMl(const Roadmap& roadmap, const std::string& path) {
+  checkFinite(roadmap);
   Writer w(path);
   std::string& out = w.buffer();
   const bool se2 = roadmap.space() == ConfigSpace::SE2;
@@ -336,7 +337,18 @@ void exportGraphMl(const Roadmap& roadmap, const std::string& path) {
   }
   out +=
       "  <key id=\"duration\" for=\"edge\" attr.name=\"duration\" attr.type=\"int\"/>\n"
-      "  <graph id=\"roadmap\" edgedefault=\"undirected\">\n";
+      "  <key id=\"space\" for=\"graph\" attr.name=\"space\" attr.type=\"string\"/>\n";
+  if (lattice) {
+    for (const char* k : {"lattice_width", "lattice_height"}) {
+      out += std::string("  <key id=\"") + k + "\" for=\"graph\" attr.name=\"" + k +
+             "\" attr.type=\"int\"/>\n";
+    }
+    for (const char* k : {"lattice_origin_x", "lattice_origin_y", "lattice_spacing"}) {
+      out += std::string("  <key id=\"") + k + "\" for=\"graph\" attr.name=\"" + k +
+             "\" attr.type=\"double\"/>\n";
+    }
+  }
+  out += "  <graph id=\"roadmap\" edgedefault=\"undirected\">\n";
   auto data = [&out](const char* key, auto value) {
     out += "<data key=\"";
     out += key;
@@ -348,6 +360,18 @@ void exportGraphMl(const Roadmap& roadmap, const std::string& path) {
     }
     out += "</data>";
   };
+  // The graph's own data: its space and lattice, so that loadGraphMl rebuilds the same roadmap.
+  out += "    ";
+  out += std::string("<data key=\"space\">") + spaceName(roadmap.space()) + "</data>";
+  if (lattice) {
+    const LatticeInfo& info = *roadmap.lattice();
+    data("lattice_width", std::int64_t(info.width));
+    data("lattice_height", std::int64_t(info.height));
+    data("lattice_origin_x", info.origin_x);
+    data("lattice_origin_y", info.origin_y);
+    data("lattice_spacing", info.spacing);
+  }
+  out += "\n";
   for (VertexId v = 0; v < roadmap.numVertices(); ++v) {
     out += "    <node id=\"n";
     appendInt(out, v);

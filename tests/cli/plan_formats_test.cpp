@@ -88,5 +88,29 @@ TEST_F(PlanFormatsCli, MalformedFilesExitTwoNamingFileAndLine) {
   }
 }
 
+using RoadmapFormatsCli = testing::CliTest;
+
+TEST_F(RoadmapFormatsCli, GraphMlRoundTripsThroughTheCli) {
+  ASSERT_EQ(run("roadmap -m " + data("open-4x4.map") + " -r 2 --json --save '" + path("a.roadmap") +
+                "' --out '" + path("a.graphml") + "'"),
+            0)
+      << err();
+  const std::string built = out();
+  EXPECT_EQ(slurp(path("a.graphml")).rfind("<?xml", 0), 0u);
+  // GraphML back to mrmp's format: byte for byte the roadmap written from the build.
+  ASSERT_EQ(run("roadmap --load '" + path("a.graphml") + "' --out '" + path("b.roadmap") + "'"), 0)
+      << err();
+  EXPECT_EQ(slurp(path("b.roadmap")), slurp(path("a.roadmap")));
+  ASSERT_EQ(run("roadmap --load '" + path("b.roadmap") + "' --json"), 0) << err();
+  EXPECT_NE(out().find("\"vertices\":49"), std::string::npos) << out();
+  EXPECT_NE(built.find("\"vertices\":49"), std::string::npos) << built;
+  std::ofstream(path("bad.graphml")) << "<graphml>\n<graph edgedefault=\"undirected\">\n"
+                                        "<node id=\"a\"/>\n</graph></graphml>\n";
+  EXPECT_EQ(run("roadmap --load '" + path("bad.graphml") + "'"), 2);
+  const std::string e = err();
+  EXPECT_EQ(std::count(e.begin(), e.end(), '\n'), 1) << e;
+  EXPECT_NE(e.find("bad.graphml:3: node \"a\" has no x"), std::string::npos) << e;
+}
+
 }  // namespace
 }  // namespace mrmp

@@ -293,3 +293,128 @@ TEST(RoadmapIo, GraphMlIsWellFormedWithEachEdgeOnce) {
 
 }  // namespace
 }  // namespace mrmp
+
+namespace mrmp {
+namespace {
+
+TEST(RoadmapIo, GraphMlRoundTripIsExact) {
+  // An SE2 PRM with multi-timestep edges, and a lattice roadmap with its lattice lookups.
+  const Roadmap prm = se2Prm();
+  const std::string a = tempPath(".se2.graphml");
+  exportGraphMl(prm, a);
+  const Roadmap prm_back = loadGraphMl(a);
+  expectIdentical(prm, prm_back);
+  EXPECT_FALSE(prm_back.lattice().has_value());
+  exportGraphMl(prm_back, a + "2");
+  EXPECT_EQ(readFile(a), readFile(a + "2"));
+
+  const HybridGridRoadmap hybrid = hybridRoadmap();
+  const std::string b = tempPath(".lattice.graphml");
+  exportGraphMl(*hybrid.roadmap, b);
+  const Roadmap grid = loadRoadmapFile(b);
+  expectIdentical(*hybrid.roadmap, grid);
+  ASSERT_TRUE(grid.lattice().has_value());
+  for (int iy = 0; iy < grid.lattice()->height; ++iy) {
+    for (int ix = 0; ix < grid.lattice()->width; ++ix) {
+      ASSERT_EQ(grid.latticeVertex(ix, iy), hybrid.roadmap->latticeVertex(ix, iy));
+    }
+  }
+  // The text format and GraphML give the same roadmap.
+  const std::string c = tempPath(".roadmap");
+  saveRoadmap(grid, c);
+  expectIdentical(loadRoadmapFile(c), grid);
+  EXPECT_EQ(loadGraphMl(b).numEdges(), hybrid.roadmap->numEdges());
+}
+
+TEST(RoadmapIo, GraphMlOfOtherToolsLoads) {
+  // networkx-style key ids, attribute order, comments, CDATA, entities, a default duration and
+  // data this reader does not know (labels, yFiles graphics) are all fine.
+  const std::string path = tempPath(".graphml");
+  writeFile(path,
+            "\xEF\xBB\xBF<?xml version='1.0' encoding='utf-8'?>\n"
+            "<!-- written by hand -->\n"
+            "<graphml xmlns=\"http://graphml.graphdrawing.org/xmlns\" "
+            "xmlns:y=\"http://www.yworks.com/xml/graphml\">\n"
+            "<key attr.type=\"double\" attr.name=\"x\" for=\"node\" id=\"d0\"/>\n"
+            "<key attr.type=\"double\" attr.name=\"y\" for=\"node\" id=\"d1\"/>\n"
+            "<key attr.type=\"string\" attr.name=\"label\" for=\"node\" id=\"d2\"/>\n"
+            "<key id=\"d3\" for=\"edge\" attr.name=\"duration\" attr.type=\"int\">"
+            "<default>3</default></key>\n"
+            "<key id=\"g\" for=\"node\" yfiles.type=\"nodegraphics\"/>\n"
+            "<graph edgedefault='undirected'>\n"
+            "  <node id=\"a\"><data key=\"d0\">0.5</data><data key=\"d1\"><![CDATA[1.25]]></data>"
+            "<data key=\"d2\">A &amp; B</data><data key=\"g\"><y:ShapeNode/></data></node>\n"
+            "  <node id=\"b\"><data key=\"d1\"> 2 </data><data key=\"d0\">-1e-3</data></node>\n"
+            "  <node id=\"c\"><data key=\"d0\">4</data><data key=\"d1\">4</data></node>\n"
+            "  <edge source=\"a\" target=\"b\"/>\n"
+            "  <edge source=\"c\" target=\"b\"><data key=\"d3\">1</data></edge>\n"
+            "</graph>\n</graphml>\n");
+  const Roadmap g = loadRoadmapFile(path);
+  ASSERT_EQ(g.numVertices(), 3u);
+  EXPECT_EQ(g.space(), ConfigSpace::R2);
+  EXPECT_EQ(g.config(0)[1], 1.25);
+  EXPECT_EQ(g.config(1)[0], -1e-3);
+  EXPECT_EQ(g.duration(g.findEdge(0, 1)), 3);
+  EXPECT_EQ(g.duration(g.findEdge(2, 1)), 1);
+  EXPECT_EQ(g.findEdge(0, 2), kNoEdge);
+}
+
+TEST(RoadmapIo, MalformedGraphMlNamesTheLine) {
+  const std::string head =
+      "<?xml version=\"1.0\"?>\n<graphml>\n"
+      "<key id=\"x\" for=\"node\" attr.name=\"x\"/><key id=\"y\" for=\"node\" attr.name=\"y\"/>\n"
+      "<key id=\"duration\" for=\"edge\" attr.name=\"duration\"/>\n"
+      "<graph edgedefault=\"undirected\">\n";  // line 5
+  const std::string two =
+      head +
+      "<node id=\"n0\"><data key=\"x\">0</data><data key=\"y\">0</data></node>\n"
+      "<node id=\"n1\"><data key=\"x\">1</data><data key=\"y\">0</data></node>\n";
+  const std::string tail = "</graph>\n</graphml>\n";
+  const std::vector<Malformed> cases = {
+      {"root", "<graph/>\n", 1, "expected the root element <graphml>"},
+      {"directed", "<graphml>\n<graph edgedefault=\"directed\">\n", 2, "undirected"},
+      {"no graph", "<graphml>\n</graphml>\n", 0, "no <graph>"},
+      {"unterminated", head + "<node id=\"n0\"\n", 6, "unterminated tag"},
+      {"eof", two, 8, "unexpected end of file"},
+      {"no x", head + "<node id=\"n0\"><data key=\"y\">0</data></node>\n" + tail, 6,
+       "node \"n0\" has no x"},
+      {"bad x",
+       head + "<node id=\"n0\">\n<data key=\"x\">1O</data><data key=\"y\">0</data></node>\n" + tail,
+       7, "'1O' is not a finite number"},
+      {"nan",
+       head + "<node id=\"n0\"><data key=\"x\">nan</data><data key=\"y\">0</data></node>\n" + tail,
+       6, "not a finite number"},
+      {"undeclared", head + "<node id=\"n0\"><data key=\"z\">0</data></node>\n" + tail, 6,
+       "names no declared <key>"},
+      {"duplicate node", two + "<node id=\"n1\"/>\n" + tail, 8, "a second node with id \"n1\""},
+      {"unknown node", two + "<edge source=\"n0\" target=\"n9\"/>\n" + tail, 8,
+       "unknown node \"n9\""},
+      {"self-loop", two + "<edge source=\"n1\" target=\"n1\"/>\n" + tail, 8, "self-loop"},
+      {"duplicate edge",
+       two + "<edge source=\"n0\" target=\"n1\"/>\n<edge source=\"n1\" target=\"n0\"/>\n" + tail, 9,
+       "a second edge"},
+      {"duration",
+       two + "<edge source=\"n0\" target=\"n1\"><data key=\"duration\">0</data></edge>\n" + tail, 8,
+       "edge duration 0 out of range"},
+      {"directed edge", two + "<edge source=\"n0\" target=\"n1\" directed=\"true\"/>\n" + tail, 8,
+       "directed edge"},
+      {"entity", two + "<edge source=\"n0&bad;\" target=\"n1\"/>\n" + tail, 8, "unknown entity"},
+      {"nested", head + "<node id=\"n0\"><graph/></node>\n" + tail, 6, "nested"},
+  };
+  for (const Malformed& c : cases) {
+    const std::string path = tempPath(std::string(".") + c.name + ".graphml");
+    writeFile(path, c.text);
+    try {
+      loadGraphMl(path);
+      ADD_FAILURE() << c.name << ": expected ParseError";
+    } catch (const ParseError& e) {
+      EXPECT_EQ(e.line(), c.line) << c.name << ": " << e.what();
+      EXPECT_EQ(e.file(), path);
+      EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos)
+          << c.name << ": " << e.what();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace mrmp
