@@ -50,10 +50,12 @@ inline double blockScale(std::int32_t diff) {
 // One thread's searches: per-vertex buffers reused for every source, and the thread's partial
 // sum of dependencies. `val_` holds a vertex's shortest-path count during the forward search,
 // then coef = (1 + dependency) / count during the backward pass (a vertex's count is not needed
-// once its own dependency is known).
+// once its own dependency is known). With `linear`, each path from the source s to t adds
+// d(s, v) / d(s, t) instead of 1 to the vertices v on it (Geisberger et al.'s linear scaling).
 class Worker {
  public:
-  Worker(const Csr& g, std::size_t n) : g_(g), val_(n), order_(n), acc_(n, 0.0) {
+  Worker(const Csr& g, std::size_t n, bool linear)
+      : g_(g), linear_(linear), val_(n), order_(n), acc_(n, 0.0) {
     if (g.weights.empty()) {
       dist32_.assign(n, kUnseen32);
     } else {
@@ -225,11 +227,21 @@ class Worker {
     return tail;
   }
 
+  template <bool Extended, class Dist, class Length>
+  void backward(std::size_t reached, const Dist* dist, Length length) {
+    if (linear_) {
+      backwardAs<Extended, true>(reached, dist, length);
+    } else {
+      backwardAs<Extended, false>(reached, dist, length);
+    }
+  }
+
   // Dependencies in reverse distance order, each pulled from the successors x of w (neighbours
   // one edge further from the source): delta(w) = count(w) * sum of (1 + delta(x)) / count(x).
-  template <bool Extended, class Dist, class Length>
-  // order_[0] is the source: its own dependency is not counted.
-  void backward(std::size_t reached, const Dist* dist, Length length) {
+  // Linear scaling: e(w) = count(w) * sum of (1 / d(x) + e(x)) / count(x), and w gets
+  // d(w) * e(w). order_[0] is the source: its own dependency is not counted.
+  template <bool Extended, bool Linear, class Dist, class Length>
+  void backwardAs(std::size_t reached, const Dist* dist, Length length) {
     const std::uint32_t* off = g_.offsets.data();
     const std::uint32_t* tgt = g_.targets.data();
     const std::uint32_t* order = order_.data();
@@ -256,8 +268,14 @@ class Worker {
         }
       }
       const double delta = val[w] * sum;
-      acc[w] += delta;
-      val[w] = (1.0 + delta) / val[w];
+      if (Linear) {
+        const double d = double(dw);
+        acc[w] += d * delta;
+        val[w] = (1.0 / d + delta) / val[w];
+      } else {
+        acc[w] += delta;
+        val[w] = (1.0 + delta) / val[w];
+      }
     }
   }
 
@@ -272,6 +290,7 @@ class Worker {
   };
 
   const Csr& g_;
+  bool linear_;
   std::vector<std::int32_t> dist32_;  // unweighted
   std::vector<std::int64_t> dist64_;  // weighted
   std::vector<double> val_;
@@ -328,7 +347,7 @@ std::vector<double> averageRanks(const std::vector<double>& x) {
 double betweennessPairs(std::size_t n) { return n < 3 ? 0.0 : 0.5 * double(n - 1) * double(n - 2); }
 
 std::vector<double> dependencySums(const Roadmap& roadmap, const std::vector<VertexId>& sources,
-                                   unsigned threads) {
+                                   unsigned threads, bool linear) {
   const std::size_t n = roadmap.numVertices();
   for (VertexId s : sources) {
     if (s >= n) throw std::invalid_argument("dependencySums: source is not a vertex");
@@ -339,7 +358,7 @@ std::vector<double> dependencySums(const Roadmap& roadmap, const std::vector<Ver
   const Csr g(roadmap);
   std::vector<Worker> workers;
   workers.reserve(threads);
-  for (unsigned t = 0; t < threads; ++t) workers.emplace_back(g, n);
+  for (unsigned t = 0; t < threads; ++t) workers.emplace_back(g, n, linear);
   std::vector<std::exception_ptr> errors(threads);
   // Thread t takes sources t, t + threads, ...: the same split, hence the same sums, every run.
   auto work = [&](unsigned t) {
@@ -378,10 +397,13 @@ BetweennessResult betweenness(const Roadmap& roadmap, const BetweennessParams& p
   result.sources = sources.size();
   result.threads = unsigned(
       std::clamp<std::size_t>(params.threads, 1, std::max<std::size_t>(1, sources.size())));
-  result.raw = dependencySums(roadmap, sources, result.threads);
-  // Each unordered pair was counted from both ends; a sample stands for n / k times as many
-  // sources.
-  const double scale = sources.empty() ? 0.0 : 0.5 * double(n) / double(sources.size());
+  const bool linear = !result.exact && params.scaling == SampleScaling::Linear;
+  result.raw = dependencySums(roadmap, sources, result.threads, linear);
+  // A sample stands for n / k times as many sources. Plain sums count each unordered pair from
+  // both ends; linear scaling splits a pair's paths between its two ends.
+  const double scale = sources.empty()
+                           ? 0.0
+                           : (linear ? 1.0 : 0.5) * double(n) / double(sources.size());
   const double pairs = betweennessPairs(n);
   result.normalised.resize(n);
   for (std::size_t v = 0; v < n; ++v) {

@@ -6,7 +6,8 @@
 /// Sociology 25(2), 2001 (exact: one shortest-path search per source, then dependencies
 /// accumulated in reverse order); U. Brandes and C. Pich, "Centrality estimation in large
 /// networks", Int. J. Bifurcation and Chaos 17(7), 2007 (the same sum over k random source
-/// pivots, scaled by V / k: an unbiased estimate).
+/// pivots, scaled by V / k: an unbiased estimate), by default with the linear scaling of
+/// Geisberger, Sanders and Schultes (see SampleScaling).
 ///
 /// Convention. A Roadmap stores each undirected edge in both directions with the same duration,
 /// so the graph is undirected. For a vertex v,
@@ -38,6 +39,17 @@
 
 namespace mrmp {
 
+/// How a sampled estimate credits the vertices of a path from a pivot s to a target t.
+enum class SampleScaling : std::uint8_t {
+  /// Each vertex on the path gets 1 (Brandes and Pich): unbiased, but vertices near a pivot are
+  /// credited with all of the pivot's paths and stand out as spikes.
+  Uniform,
+  /// Vertex v gets d(s, v) / d(s, t) (R. Geisberger, P. Sanders, D. Schultes, "Better
+  /// approximation of betweenness centrality", ALENEX 2008): unbiased too (a pair's two ends
+  /// together credit each vertex once), without the spikes around pivots.
+  Linear,
+};
+
 /// How betweenness is computed.
 struct BetweennessParams {
   /// Worker threads, each taking every threads-th source (0 means 1).
@@ -47,6 +59,8 @@ struct BetweennessParams {
   std::size_t samples = 0;
   /// Seed of the std::mt19937_64 that draws the pivots.
   std::uint64_t seed = 1;
+  /// How a sampled estimate credits a path's vertices (exact results do not depend on it).
+  SampleScaling scaling = SampleScaling::Linear;
 };
 
 /// Betweenness of every vertex, in both scales.
@@ -65,11 +79,14 @@ struct BetweennessResult {
 BetweennessResult betweenness(const Roadmap& roadmap, const BetweennessParams& params = {});
 
 /// Brandes' dependency sums: for every vertex v, the sum over `sources` s of delta_s(v), the
-/// shortest paths from s to every other vertex t that pass through v (ordered pairs (s, t),
-/// v != s, t). Summed over all sources it is twice raw betweenness. `threads` as in
-/// BetweennessParams. Throws std::invalid_argument for a source that is not a vertex.
+/// share of the shortest paths from s to every other vertex t that pass through v (ordered pairs
+/// (s, t), v != s, t). Summed over all sources it is twice raw betweenness. With `linear`, the
+/// path from s to t credits v with d(s, v) / d(s, t) instead (SampleScaling::Linear); summed
+/// over all sources that is raw betweenness. `threads` as in BetweennessParams. Throws
+/// std::invalid_argument for a source that is not a vertex.
 std::vector<double> dependencySums(const Roadmap& roadmap, const std::vector<VertexId>& sources,
-                                   unsigned threads = std::thread::hardware_concurrency());
+                                   unsigned threads = std::thread::hardware_concurrency(),
+                                   bool linear = false);
 
 /// (n - 1)(n - 2) / 2: the number of unordered pairs not containing a given vertex, the divisor
 /// of normalised betweenness (0 for n < 3).

@@ -15,3 +15,9 @@ target_link_libraries(micro_benchmarks PRIVATE mrmp::envs mrmp::solvers benchmar
 add_executable(betweenness_bench betweenness.cpp)
 target_link_libraries(betweenness_bench PRIVATE mrmp::analysis mrmp::envs mrmp::warnings)
 target_compile_definitions(betweenness_bench PRIVATE MRMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# build/benchmarks/topology_classes [--maps DIR] [--resolution R]   (classifier vs the study)
+add_executable(topology_classes topology_classes.cpp)
+target_link_libraries(topology_classes PRIVATE mrmp::analysis mrmp::envs mrmp::experiments
+                                               mrmp::warnings)
+target_compile_definitions(topology_classes PRIVATE MRMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

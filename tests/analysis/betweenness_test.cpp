@@ -406,13 +406,33 @@ TEST(Betweenness, SampledIsDeterministicPerSeedAndExactWithAllSources) {
   const BetweennessResult most = betweenness(rm, {2, n - 1, 3});
   EXPECT_FALSE(most.exact);
   EXPECT_NE(most.raw, exact.raw);
-  // The estimate is unbiased: its total is close to the exact total.
-  double se = 0, sa = 0;
+  // Both estimates are unbiased: their totals are close to the exact total.
+  BetweennessParams uniform{2, 50, 11};
+  uniform.scaling = SampleScaling::Uniform;
+  const BetweennessResult u = betweenness(rm, uniform);
+  EXPECT_NE(u.raw, a.raw);
+  double se = 0, sa = 0, su = 0;
   for (std::size_t v = 0; v < n; ++v) {
     se += exact.raw[v];
     sa += a.raw[v];
+    su += u.raw[v];
   }
   EXPECT_NEAR(sa / se, 1.0, 0.15);
+  EXPECT_NEAR(su / se, 1.0, 0.15);
+}
+
+TEST(Betweenness, LinearScalingOverAllSourcesIsExact) {
+  // Over all sources, the linear credits d(s, v) / d(s, t) + d(t, v) / d(s, t) of each pair add
+  // up to 1: raw betweenness, without halving.
+  for (const Roadmap& rm : {grid(6, 5), withRandomDurations(barbell(4), 2), cycle(8)}) {
+    std::vector<VertexId> all(rm.numVertices());
+    for (VertexId v = 0; v < all.size(); ++v) all[v] = v;
+    expectNearAll(dependencySums(rm, all, 2, true), bruteForce(rm), "linear sums");
+  }
+  // Linear credits differ from plain ones for a single source: on a path 0-1-2 from source 0,
+  // vertex 1 gets d(0,1) / d(0,2) = 1/2 of the path to 2.
+  EXPECT_EQ(dependencySums(path(3), {0}, 1, true), (std::vector<double>{0.0, 0.5, 0.0}));
+  EXPECT_EQ(dependencySums(path(3), {0}, 1, false), (std::vector<double>{0.0, 1.0, 0.0}));
 }
 
 TEST(Betweenness, SampledRanksAgreeWithExactOnStudyMap) {
@@ -420,9 +440,14 @@ TEST(Betweenness, SampledRanksAgreeWithExactOnStudyMap) {
   const GridMap map = loadMovingAiMap((dir / "maps" / "random-32-32-10.map").string());
   const Roadmap rm = mapRoadmap(map, 1);
   const BetweennessResult exact = betweenness(rm);
-  for (std::uint64_t seed : {1, 2, 3}) {
-    const BetweennessResult est = betweenness(rm, {2, 64, seed});
-    EXPECT_GE(spearmanCorrelation(est.raw, exact.raw), 0.9) << "seed " << seed;
+  for (SampleScaling scaling : {SampleScaling::Uniform, SampleScaling::Linear}) {
+    for (std::uint64_t seed : {1, 2, 3}) {
+      BetweennessParams p{2, 64, seed};
+      p.scaling = scaling;
+      const BetweennessResult est = betweenness(rm, p);
+      EXPECT_EQ(betweenness(rm, p).raw, est.raw);
+      EXPECT_GE(spearmanCorrelation(est.raw, exact.raw), 0.9) << "seed " << seed;
+    }
   }
 }
 
