@@ -34,6 +34,10 @@ fi
 # The build shares a lock with other builds of this tree (2 cores).
 flock "$lock" cmake --build "$build" -j2 --target "${fuzzers[@]}"
 
+# Each input is written to a file for the loaders: milliseconds on a disk (ext4 flushes a file
+# truncated and rewritten), microseconds on tmpfs.
+if [[ -z ${TMPDIR:-} && -d /dev/shm && -w /dev/shm ]]; then export TMPDIR=/dev/shm; fi
+
 found=0
 printf '\n%-8s %10s %8s %8s  %s\n' target inputs exec/s findings notes
 for t in "${targets[@]}"; do
