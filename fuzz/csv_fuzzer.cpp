@@ -19,9 +19,9 @@
 namespace {
 
 bool knownStatus(const std::string& s) {
-  static const std::set<std::string> known = {"solved",     "timeout",     "infeasible",
-                                              "node_limit", "interrupted", "error",
-                                              "crash",      "killed",      "out_of_memory"};
+  static const std::set<std::string> known = {
+      "solved",      "timeout", "infeasible", "exhausted", "node_limit",
+      "interrupted", "error",   "crash",      "killed",    "out_of_memory"};
   return known.count(s) > 0;
 }
 
