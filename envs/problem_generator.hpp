@@ -42,9 +42,9 @@ struct ProblemGenParams {
   bool connected = true;
   /// Samples (starts and goals together) per robot before giving up.
   int max_attempts = 10000;
-  /// Step of the coarse grid for `connected` with prm/prmstar; 0: 0.5 on maps (cell centres and
-  /// cell sides), the longer side of the bounds / 64 on meshes (coarser when the grid would
-  /// exceed 2^17 states). Lattice roadmaps use the lattice itself.
+  /// Step of the coarse grid for `connected` with prm/prmstar (with rotation: 4 yaws per point);
+  /// 0: 0.5 on maps (cell centres and cell sides), the longer side of the bounds / 64 on meshes
+  /// (coarser when the grid would exceed 2^17 states). Lattice roadmaps use the lattice itself.
   double coarse_step = 0;
 };
 
