@@ -4,8 +4,8 @@
 
 #include <benchmark/benchmark.h>
 
-#include "envs/grid_problem.hpp"
 #include "envs/map_generator.hpp"
+#include "envs/problem.hpp"
 #include "solvers/solver_registry.hpp"
 #include "solvers/space_time_astar.hpp"
 #include "solvers/team_view.hpp"
@@ -39,9 +39,9 @@ void BM_SpaceTimeAStar(benchmark::State& state) {
   const mrmp::GridMap map = randomMap(64, 20);
   mrmp::GridSettings settings;
   settings.resolution = int(state.range(0));
-  auto setting = std::make_shared<const mrmp::GridSetting>(map, settings);
+  auto setting = mrmp::buildGridSetting(map, settings);
   const auto scen = mrmp::generateScenario(map, "m.map", 32, 1);
-  const mrmp::GridProblem p = mrmp::makeGridProblem(setting, scen, 32);
+  const mrmp::Problem p = mrmp::buildGridProblem(setting, scen, 32);
   std::vector<mrmp::DistanceTable> h;
   for (const auto& a : p.instance.agents) h.emplace_back(*a.roadmap, a.goal);
   mrmp::SpaceTimeAStar astar;
@@ -62,10 +62,10 @@ void BM_FirstConflict(benchmark::State& state) {
   const mrmp::GridMap map = randomMap(32, 10);
   mrmp::GridSettings settings;
   settings.resolution = int(state.range(0));
-  auto setting = std::make_shared<const mrmp::GridSetting>(map, settings);
+  auto setting = mrmp::buildGridSetting(map, settings);
   const int n = int(state.range(1));
   const auto scen = mrmp::generateScenario(map, "m.map", n, 2);
-  const mrmp::GridProblem p = mrmp::makeGridProblem(setting, scen, n);
+  const mrmp::Problem p = mrmp::buildGridProblem(setting, scen, n);
   mrmp::Solution independent;
   mrmp::SpaceTimeAStar astar;
   mrmp::ConstraintTable table;
@@ -84,7 +84,7 @@ BENCHMARK(BM_FirstConflict)
 
 // Independent shortest paths of a generated team, and a second path per agent (with a wait).
 struct Team {
-  mrmp::GridProblem problem;
+  mrmp::Problem problem;
   mrmp::Solution paths, alternatives;
 };
 
@@ -92,8 +92,8 @@ Team makeTeam(int resolution, int n) {
   const mrmp::GridMap map = randomMap(32, 10);
   mrmp::GridSettings settings;
   settings.resolution = resolution;
-  auto setting = std::make_shared<const mrmp::GridSetting>(map, settings);
-  Team team{mrmp::makeGridProblem(setting, mrmp::generateScenario(map, "m.map", n, 3), n), {}, {}};
+  auto setting = mrmp::buildGridSetting(map, settings);
+  Team team{mrmp::buildGridProblem(setting, mrmp::generateScenario(map, "m.map", n, 3), n), {}, {}};
   mrmp::SpaceTimeAStar astar;
   mrmp::ConstraintTable table;
   for (const auto& a : team.problem.instance.agents) {

@@ -20,7 +20,7 @@
 #include <iostream>
 #include <map>
 
-#include "envs/grid_problem.hpp"
+#include "envs/problem.hpp"
 #include "experiments/report_data.hpp"
 #include "mrmp/error.hpp"
 #include "mrmp/validate.hpp"
@@ -102,7 +102,7 @@ int main(int argc, char** argv) {
       out << "map_name,resolution,scenario,algorithm,agents,study_time,study_cost,status,time,"
              "cost,ratio,hl_expanded\n";
     }
-    std::map<std::pair<std::string, int>, std::shared_ptr<const mrmp::GridSetting>> settings;
+    std::map<std::pair<std::string, int>, std::shared_ptr<const mrmp::ProblemSetting>> settings;
     std::map<std::string, std::vector<double>> ratios;
     std::vector<double> all;
     std::vector<std::string> unsolved, mismatched;
@@ -116,14 +116,14 @@ int main(int argc, char** argv) {
       if (!setting) {
         mrmp::GridSettings s;
         s.resolution = row.r;
-        setting = std::make_shared<const mrmp::GridSetting>(
+        setting = mrmp::buildGridSetting(
             mrmp::loadMovingAiMap((movingai / "maps" / (row.map + ".map")).string()), s);
       }
       const auto scen = mrmp::loadMovingAiScenario(
           (movingai / "scen-random" /
            (row.map + "-random-" + std::to_string(row.scenario) + ".scen"))
               .string());
-      const mrmp::GridProblem p = mrmp::makeGridProblem(setting, scen, row.agents);
+      const mrmp::Problem p = mrmp::buildGridProblem(setting, scen, row.agents);
       auto solver = mrmp::makeSolver(row.algorithm);
       const mrmp::Termination term = mrmp::Termination::after(limit);
       const mrmp::SolveResult res = solver->solve({p.instance, *p.conflicts, term, nullptr});

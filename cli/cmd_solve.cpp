@@ -55,7 +55,7 @@ ParamList parseParams(const std::vector<std::string>& items) {
 }
 
 // What the mapf-visualizer file records about the run.
-PlanFileContext visualizerContext(const SolveOptions& o, const LoadedProblem& problem,
+PlanFileContext visualizerContext(const SolveOptions& o, const Problem& problem,
                                   const SolveResult& result, const std::string& solver) {
   PlanFileContext c;
   c.map_file = o.problem.grid.map.empty() ? problem.name : o.problem.grid.map;
@@ -98,7 +98,7 @@ int run(const SolveOptions& o) {
   signals.emplace();
   auto solver = makeSolver(o.solver, parseParams(o.params));
 
-  LoadedProblem problem;
+  Problem problem;
   SolveResult result;
   std::string setup_step;  // the setup step that was stopped, if any
   try {
@@ -109,9 +109,9 @@ int run(const SolveOptions& o) {
         e.reason() == StopReason::Interrupted ? SolveStatus::Interrupted : SolveStatus::Timeout;
   }
   const double setup_s = secondsSince(start);
-  const bool loaded = problem.instance != nullptr;
+  const bool loaded = problem.built();
   if (loaded) {
-    const SolveInput input{*problem.instance, *problem.conflicts, termination, nullptr};
+    const SolveInput input{problem.instance, *problem.conflicts, termination, nullptr};
     result = solver->solve(input);
   }
   signals.reset();
@@ -120,16 +120,16 @@ int run(const SolveOptions& o) {
   if (result.solved() && o.validate) {
     ValidationOptions vo;
     vo.edge_check = problem.edge_check;
-    validation = validateSolution(*problem.instance, result.solution, *problem.geometry, vo);
+    validation = validateSolution(problem.instance, result.solution, *problem.geometry, vo);
   }
   if (result.solved() && !o.plan_out.empty()) {
-    savePlan(*problem.instance, result.solution, o.plan_out);
+    savePlan(problem.instance, result.solution, o.plan_out);
   }
   if (result.solved() && !o.paths_out.empty()) {
-    savePathsPlan(*problem.instance, result.solution, o.paths_out);
+    savePathsPlan(problem.instance, result.solution, o.paths_out);
   }
   if (result.solved() && !o.visualizer_out.empty()) {
-    saveVisualizerPlan(*problem.instance, result.solution,
+    saveVisualizerPlan(problem.instance, result.solution,
                        visualizerContext(o, problem, result, solver->name()), o.visualizer_out);
   }
 
@@ -174,11 +174,11 @@ int run(const SolveOptions& o) {
       j[grid ? "map" : "problem"] =
           std::filesystem::path(grid ? o.problem.grid.map : o.problem.problem).stem().string();
     }
-    j["agents"] = loaded ? json(problem.instance->size())
+    j["agents"] = loaded ? json(problem.instance.size())
                          : (grid ? json(o.problem.grid.agents) : json(nullptr));
     if (grid) j["resolution"] = o.problem.grid.resolution;
-    j["vertices"] = known(problem.vertices);
-    j["build_time_s"] = known(problem.build_seconds);
+    j["vertices"] = known(problem.representation.vertices);
+    j["build_time_s"] = known(buildSeconds(problem));
     j["edge_check"] = problem.edge_check == EdgeCheck::Swept ? "swept" : "midpoint";
     j["time_limit_s"] = o.time_limit;
     j["total_s"] = secondsSince(start);

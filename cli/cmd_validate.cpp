@@ -20,20 +20,20 @@ struct ValidateOptions {
 
 int run(const ValidateOptions& o) {
   if (o.plan.empty()) throw InputError("validate: --plan is required");
-  const LoadedProblem problem = loadProblem(o.problem);
+  const Problem problem = loadProblem(o.problem);
   PlanFileContext context;
   context.map_file = o.problem.grid.map;
   context.resolution = o.problem.grid.map.empty() ? 1 : o.problem.grid.resolution;
   const std::optional<PlanFormat> format =
       o.plan_format == "auto" ? std::nullopt : std::optional(parsePlanFormat(o.plan_format));
-  const Solution solution = loadPlanFile(*problem.instance, o.plan, format, context);
+  const Solution solution = loadPlanFile(problem.instance, o.plan, format, context);
   ValidationOptions vo;
   vo.edge_check = problem.edge_check;
-  const ValidationResult r = validateSolution(*problem.instance, solution, *problem.geometry, vo);
+  const ValidationResult r = validateSolution(problem.instance, solution, *problem.geometry, vo);
   if (r.valid) {
     std::cout << "valid: " << solution.size() << " agents, sum of costs "
               << double(sumOfCosts(solution)) / problem.cost_unit
-              << (problem.grid ? " cells\n" : "\n");
+              << (problem.setting->grid ? " cells\n" : "\n");
     return kExitOk;
   }
   std::cout << "invalid: " << r.violation << "\n";

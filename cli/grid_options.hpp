@@ -6,7 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "envs/grid_problem.hpp"
+#include "envs/problem.hpp"
 #include "roadmaps/build_budget.hpp"
 
 namespace mrmp::cli {

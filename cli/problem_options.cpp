@@ -1,9 +1,8 @@
 #include "cli/problem_options.hpp"
 
-#include <chrono>
-#include <set>
 #include <utility>
 
+#include "envs/problem_file.hpp"
 #include "mrmp/error.hpp"
 
 namespace mrmp::cli {
@@ -36,48 +35,30 @@ void checkProblemFileOptions(const GridOptions& g) {
   }
 }
 
-LoadedProblem load(const ProblemOptions& o, const Termination* termination) {
-  LoadedProblem p;
+Problem load(const ProblemOptions& o, const Termination* termination) {
+  BuildOptions options;
+  options.budget = BuildBudget::forVertices(o.grid.max_vertices);
+  options.termination = termination;
   if (!o.problem.empty()) {
     checkProblemFileOptions(o.grid);
-    ProblemFileOptions options;
-    if (given(o.grid.edge_check_option)) options.edge_check = parseEdgeCheck(o.grid.edge_check);
-    options.budget = BuildBudget::forVertices(o.grid.max_vertices);
-    options.termination = termination;
-    p.robots = std::make_shared<RobotProblem>(loadProblemFile(o.problem, options));
-    p.name = p.robots->name;
-    p.instance = &p.robots->instance;
-    p.conflicts = p.robots->conflicts.get();
-    p.geometry = p.robots->geometry.get();
-    p.edge_check = p.robots->edge_check;
-    std::set<const Roadmap*> seen;
-    for (const Agent& a : p.instance->agents) {
-      if (seen.insert(a.roadmap.get()).second) p.vertices += a.roadmap->numVertices();
-    }
-    p.build_seconds = p.robots->build_seconds;
-    return p;
+    ProblemSpec spec = parseProblemFile(o.problem);
+    if (given(o.grid.edge_check_option)) spec.edge_check = parseEdgeCheck(o.grid.edge_check);
+    return buildProblem(spec, options);
   }
   if (o.grid.map.empty() || o.grid.scen.empty() || o.grid.agents <= 0) {
     throw InputError("give --map, --scen and --agents (or --problem FILE)");
   }
-  const auto t0 = std::chrono::steady_clock::now();
-  p.grid = std::make_shared<GridProblem>(
-      loadGridProblem(o.grid.map, o.grid.scen, o.grid.agents, o.grid.settings(), termination));
-  p.build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  p.name = p.grid->setting->map().name();
-  p.instance = &p.grid->instance;
-  p.conflicts = p.grid->conflicts.get();
-  p.geometry = p.grid->geometry.get();
-  p.edge_check = o.grid.settings().edge_check;
-  p.cost_unit = o.grid.resolution;
-  p.resolution = o.grid.resolution;
-  p.vertices = p.grid->setting->roadmap()->numVertices();
-  return p;
+  return loadMovingAiProblem(o.grid.map, o.grid.scen, o.grid.agents, o.grid.settings(),
+                             termination);
 }
 
 }  // namespace
 
-LoadedProblem loadProblem(const ProblemOptions& o, const Termination* termination) {
+double buildSeconds(const Problem& problem) {
+  return problem.representation.roadmap_s + problem.representation.conflict_table_s;
+}
+
+Problem loadProblem(const ProblemOptions& o, const Termination* termination) {
   try {
     return load(o, termination);
   } catch (const BudgetError& e) {

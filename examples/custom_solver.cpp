@@ -10,8 +10,8 @@
 #include <iostream>
 #include <numeric>
 
-#include "envs/grid_problem.hpp"
 #include "envs/map_generator.hpp"
+#include "envs/problem.hpp"
 #include "mrmp/validate.hpp"
 #include "solvers/reservation.hpp"
 #include "solvers/solver.hpp"
@@ -79,8 +79,8 @@ int main() {
   const mrmp::Scenario scen = mrmp::generateScenario(map, map.name() + ".map", 10, 5);
   mrmp::GridSettings settings;
   settings.resolution = 2;
-  const mrmp::GridProblem problem =
-      mrmp::makeGridProblem(std::make_shared<const mrmp::GridSetting>(map, settings), scen, 10);
+  const mrmp::Problem problem =
+      mrmp::buildGridProblem(mrmp::buildGridSetting(map, settings), scen, 10);
 
   NearestFirstSolver solver;
   const mrmp::Termination termination = mrmp::Termination::after(10);

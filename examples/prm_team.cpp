@@ -10,7 +10,7 @@
 #include <iomanip>
 #include <iostream>
 
-#include "envs/problem_file.hpp"
+#include "envs/problem.hpp"
 #include "mrmp/error.hpp"
 #include "mrmp/validate.hpp"
 #include "solvers/solver_registry.hpp"
@@ -18,10 +18,12 @@
 int main(int argc, char** argv) {
   const std::string file = argc > 1 ? argv[1] : MRMP_EXAMPLES_DIR "/problems/warehouse.yaml";
   try {
-    const mrmp::RobotProblem problem = mrmp::loadProblemFile(file);
+    const mrmp::Problem problem = mrmp::loadProblemFile(file);
+    const mrmp::Representation& rep = problem.representation;
     std::cout << problem.name << ": " << problem.instance.size() << " robots of "
-              << problem.num_types << " types, roadmaps and conflict tables built in " << std::fixed
-              << std::setprecision(2) << problem.build_seconds << " s\n";
+              << problem.setting->types.size() << " types, roadmaps and conflict tables built in "
+              << std::fixed << std::setprecision(2) << rep.roadmap_s + rep.conflict_table_s
+              << " s\n";
     for (mrmp::AgentId a = 0; a < problem.instance.size(); ++a) {
       std::cout << "  " << problem.instance.agents[a].name << ": " << problem.bodies[a]->name()
                 << ", roadmap of " << problem.instance.roadmap(a).numVertices() << " vertices\n";

@@ -8,8 +8,8 @@
 #include <iomanip>
 #include <iostream>
 
-#include "envs/grid_problem.hpp"
 #include "envs/map_generator.hpp"
+#include "envs/problem.hpp"
 #include "mrmp/error.hpp"
 #include "mrmp/validate.hpp"
 #include "solvers/solver_registry.hpp"
@@ -37,16 +37,16 @@ int main(int argc, char** argv) {
     for (int r : {1, 2, 4}) {
       mrmp::GridSettings settings;
       settings.resolution = r;
-      auto setting = std::make_shared<const mrmp::GridSetting>(map, settings);
-      const mrmp::GridProblem problem = mrmp::makeGridProblem(setting, scen, agents);
+      auto setting = mrmp::buildGridSetting(map, settings);
+      const mrmp::Problem problem = mrmp::buildGridProblem(setting, scen, agents);
       mrmp::DistanceCache distances;  // shared by both solvers
       for (const char* name : {"cbs", "cbswp"}) {
         auto solver = mrmp::makeSolver(name);
         const mrmp::Termination termination = mrmp::Termination::after(20);
         const mrmp::SolveResult res =
             solver->solve({problem.instance, *problem.conflicts, termination, &distances});
-        std::cout << std::setw(3) << r << std::setw(10) << setting->roadmap()->numVertices() << "  "
-                  << std::left << std::setw(7) << name << "  " << std::setw(9)
+        std::cout << std::setw(3) << r << std::setw(10) << setting->grid->roadmap->numVertices()
+                  << "  " << std::left << std::setw(7) << name << "  " << std::setw(9)
                   << mrmp::toString(res.status) << std::right;
         if (res.solved()) {
           const auto v = mrmp::validateSolution(problem.instance, res.solution, *problem.geometry);

@@ -26,7 +26,7 @@ ResultRow instanceRow(const InstanceTask& task, const std::string& status) {
   return row;
 }
 
-InstanceOutcome runInstance(const InstanceTask& task, std::shared_ptr<const GridSetting> setting,
+InstanceOutcome runInstance(const InstanceTask& task, std::shared_ptr<const ProblemSetting> setting,
                             const Scenario& scenario, DistanceCache* distances) {
   InstanceOutcome out;
   // As for `mrmp solve`, the limit covers the instance's own setup (its conflict checker) and
@@ -34,11 +34,15 @@ InstanceOutcome runInstance(const InstanceTask& task, std::shared_ptr<const Grid
   Termination termination;
   termination.setTimeLimit(task.time_limit_s);
   termination.setStopFlag(task.stop);
-  GridProblem problem;
+  Problem problem;
   std::unique_ptr<Solver> solver;
   try {
     solver = makeSolver(task.series->solver, task.series->params);
-    problem = makeGridProblem(std::move(setting), scenario, task.agents, &termination);
+    const auto agents =
+        movingAiAgents(scenario, *setting->map, task.agents, setting->spec.roadmap.footprint);
+    BuildOptions options;
+    options.termination = &termination;
+    problem = buildProblem(std::move(setting), agents, options);
   } catch (const InputError& e) {
     out.row = instanceRow(task, row_status::kError);
     out.message = e.what();

@@ -6,7 +6,7 @@
 #include <memory>
 #include <string>
 
-#include "envs/grid_problem.hpp"
+#include "envs/problem.hpp"
 #include "experiments/child_process.hpp"
 #include "experiments/result_row.hpp"
 #include "experiments/series_schedule.hpp"
@@ -34,14 +34,15 @@ struct InstanceOutcome {
 /// seed, time limit, edge check) filled in and `status` set; no statistics.
 ResultRow instanceRow(const InstanceTask& task, const std::string& status);
 
-/// Builds the problem of `task` on `setting` and `scenario`, solves it with a new solver and
+/// Builds the problem of `task` on `setting` (a grid setting of the series' map and resolution)
+/// and `scenario`, solves it with a new solver and
 /// validates a solution with validateSolution. The time limit starts before the problem is
 /// built (its conflict checker counts, the shared `setting` and `distances` do not); the row's
 /// time is the solver's runtime (the search), as in the study. An instance that cannot be built
 /// (InputError) is an `error` row with the message; one stopped while built is a `timeout` (or
 /// `interrupted`) row with time 0 and a message naming the step. std::bad_alloc propagates
 /// (the caller records out of memory). `distances` may be null.
-InstanceOutcome runInstance(const InstanceTask& task, std::shared_ptr<const GridSetting> setting,
+InstanceOutcome runInstance(const InstanceTask& task, std::shared_ptr<const ProblemSetting> setting,
                             const Scenario& scenario, DistanceCache* distances);
 
 /// The outcome of a child process that ran `task` and sent encodeOutcome's text: that outcome

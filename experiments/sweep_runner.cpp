@@ -154,7 +154,8 @@ class SweepRun {
       gs.resolution = s.resolution;
       gs.footprint = config_.footprint;
       gs.edge_check = config_.edge_check;
-      setting = std::make_shared<const GridSetting>(loadMovingAiMap(s.map_file), gs);
+      auto map = std::make_shared<const GridMap>(loadMovingAiMap(s.map_file));
+      setting = buildSetting(movingAiSpec(std::move(map), s.map_file, Scenario{}, 0, gs));
     }
     auto& cache = caches_[cacheKey(s)];
     if (!cache) cache = std::make_unique<CacheEntry>();
@@ -225,19 +226,19 @@ class SweepRun {
 
   /// Computes the goals' distance tables in the parent, so every child inherits them.
   void precomputeDistances(const Series& s, int agents) {
-    const GridSetting& setting = *settings_.at(settingKey(s));
+    const ProblemSetting& setting = *settings_.at(settingKey(s));
     CacheEntry& entry = *caches_.at(cacheKey(s));
     const Scenario& scenario = *scenarios_.at(s.scenario_file);
-    const std::size_t table_bytes = setting.roadmap()->numVertices() * sizeof(Timestep);
+    const std::size_t table_bytes = setting.types.front().roadmap->numVertices() * sizeof(Timestep);
     const std::size_t budget = config_.memory_limit_mb * (std::size_t(1) << 20) / 4;
     for (int a = 0; a < agents && a < int(scenario.entries.size()); ++a) {
       if (cache_bytes_ + table_bytes > budget) return;
       const ScenarioEntry& e = scenario.entries[std::size_t(a)];
-      if (!setting.map().passable(e.goal_x, e.goal_y)) continue;
-      const VertexId goal = setting.grid().cellVertex(e.goal_x, e.goal_y);
+      if (!setting.map->passable(e.goal_x, e.goal_y)) continue;
+      const VertexId goal = setting.grid->cellVertex(e.goal_x, e.goal_y);
       if (goal == kNoVertex) continue;
       const std::size_t before = entry.cache.size();
-      entry.cache.get(*setting.roadmap(), goal);
+      entry.cache.get(*setting.types.front().roadmap, goal);
       if (entry.cache.size() != before) {
         entry.bytes += table_bytes;
         cache_bytes_ += table_bytes;
@@ -360,7 +361,7 @@ class SweepRun {
   std::size_t first_open_ = 0;
   std::vector<RunningInstance> running_;
   std::map<std::string, int> users_;
-  std::map<std::string, std::shared_ptr<const GridSetting>> settings_;
+  std::map<std::string, std::shared_ptr<const ProblemSetting>> settings_;
   std::map<std::string, std::shared_ptr<const Scenario>> scenarios_;
   std::map<std::string, std::unique_ptr<CacheEntry>> caches_;
   std::size_t cache_bytes_ = 0;

@@ -57,7 +57,7 @@ struct SweepOutcome {
 /// DIR/results.csv and listing the maps in DIR/maps.csv (map_name,map_file,footprint, for the
 /// report's vertex counts).
 ///
-/// The parent builds the GridSetting of a (map, resolution) once, keeps it while series on it
+/// The parent builds the ProblemSetting of a (map, resolution) once, keeps it while series on it
 /// remain, and computes the distance tables of the agents' goals before forking (within a
 /// budget of a quarter of the memory limit), so children share roadmap and heuristics through
 /// copy-on-write. Each instance runs in a child with RLIMIT_AS = memory_limit_mb and the time

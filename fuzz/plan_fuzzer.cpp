@@ -8,17 +8,17 @@
 
 #include <nlohmann/json.hpp>
 
-#include "envs/grid_problem.hpp"
 #include "envs/plan_io.hpp"
+#include "envs/problem.hpp"
 #include "fuzz_support.hpp"
 #include "mrmp/validate.hpp"
 
 namespace {
 
-const mrmp::GridProblem& problem() {
-  static const auto p = std::make_unique<mrmp::GridProblem>(
-      mrmp::loadGridProblem(MRMP_SOURCE_DIR "/tests/data/open-4x4.map",
-                            MRMP_SOURCE_DIR "/tests/data/open-4x4.scen", 2, mrmp::GridSettings{}));
+const mrmp::Problem& problem() {
+  static const auto p = std::make_unique<mrmp::Problem>(mrmp::loadMovingAiProblem(
+      MRMP_SOURCE_DIR "/tests/data/open-4x4.map", MRMP_SOURCE_DIR "/tests/data/open-4x4.scen", 2,
+      mrmp::GridSettings{}));
   return *p;
 }
 

@@ -11,7 +11,7 @@
 #include <cstdint>
 #include <string>
 
-#include "envs/problem_file.hpp"
+#include "envs/problem.hpp"
 #include "fuzz_support.hpp"
 
 namespace {
@@ -59,10 +59,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (skipped(text)) return 0;
   const std::string path = fuzz::writeInput("problem.yaml", data, size);
   const Termination deadline = Termination::after(5);
-  ProblemFileOptions options;
+  BuildOptions options;
   options.budget = BuildBudget::forVertices(500);
   options.termination = &deadline;
-  RobotProblem p;
+  Problem p;
   // Errors may name another file of the folder (a malformed map or URDF the problem points to).
   try {
     if (!fuzz::loads([&] { p = loadProblemFile(path, options); }, fuzz::workDir().string())) {
@@ -75,9 +75,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   fuzz::check(p.instance.size() > 0, "at least one robot");
   fuzz::check(p.bodies.size() == p.instance.size(), "one body per robot");
   fuzz::check(p.conflicts && p.geometry, "a conflict model and a geometric model");
-  fuzz::check(p.num_types >= 1 && std::size_t(p.num_types) <= p.instance.size(), "robot types");
-  fuzz::check(p.roadmap_kind == "prm" || p.roadmap_kind == "prmstar" || p.roadmap_kind == "lattice",
-              "a known roadmap kind");
+  const std::size_t types = p.setting->types.size();
+  fuzz::check(types >= 1 && types <= p.instance.size(), "robot types");
+  fuzz::check(p.representation.kind != RoadmapKind::Grid, "a roadmap kind of problem files");
   for (std::size_t a = 0; a < p.instance.size(); ++a) {
     const Agent& agent = p.instance.agents[a];
     fuzz::check(agent.roadmap && agent.start < agent.roadmap->numVertices() &&

@@ -1,5 +1,5 @@
 // Fuzz target: MovingAI .scen files (loadMovingAiScenario), then every agent of a parsed file
-// checked against a small map (scenarioAgents) and built into a grid problem (makeGridProblem).
+// checked against a small map (scenarioAgents) and built into a grid problem (buildGridProblem).
 
 #include <cmath>
 #include <cstdint>
@@ -8,15 +8,15 @@
 #include <string>
 #include <utility>
 
-#include "envs/grid_problem.hpp"
 #include "envs/movingai.hpp"
+#include "envs/problem.hpp"
 #include "fuzz_support.hpp"
 
 namespace {
 
 /// The map the scenarios are checked against: tests/corpus/scen/map/room-8x8.map.
-const std::shared_ptr<const mrmp::GridSetting>& setting() {
-  static const auto s = std::make_shared<const mrmp::GridSetting>(
+const std::shared_ptr<const mrmp::ProblemSetting>& setting() {
+  static const auto s = mrmp::buildGridSetting(
       mrmp::loadMovingAiMap(MRMP_SOURCE_DIR "/tests/corpus/scen/map/room-8x8.map"),
       mrmp::GridSettings{});
   return s;
@@ -57,8 +57,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     fuzz::check(goals.emplace(e.goal_x, e.goal_y).second, "distinct goals");
   }
 
-  GridProblem problem;
-  if (!fuzz::loads([&] { problem = makeGridProblem(setting(), scen, agents); }, path)) return 0;
+  Problem problem;
+  if (!fuzz::loads([&] { problem = buildGridProblem(setting(), scen, agents); }, path)) return 0;
   fuzz::check(problem.instance.size() == std::size_t(agents), "one agent per entry");
   for (const Agent& a : problem.instance.agents) {
     fuzz::check(a.start < a.roadmap->numVertices() && a.goal < a.roadmap->numVertices(),

@@ -18,9 +18,9 @@
 #include <typeinfo>
 #include <vector>
 
-#include "envs/grid_problem.hpp"
 #include "envs/movingai.hpp"
 #include "envs/plan_io.hpp"
+#include "envs/problem.hpp"
 #include "envs/problem_file.hpp"
 #include "experiments/report_data.hpp"
 #include "mrmp/error.hpp"
@@ -93,17 +93,17 @@ std::vector<Entry> allEntries() {
 }
 
 /// The map the scenarios are checked against.
-const std::shared_ptr<const GridSetting>& scenarioSetting() {
-  static const auto s = std::make_shared<const GridSetting>(
+const std::shared_ptr<const ProblemSetting>& scenarioSetting() {
+  static const auto s = buildGridSetting(
       loadMovingAiMap((kCorpus / "scen" / "map" / "room-8x8.map").string()), GridSettings{});
   return s;
 }
 
 /// The instance the plans are read for: the first two agents of tests/data/open-4x4.scen.
-const GridProblem& planProblem() {
-  static const auto p = std::make_unique<GridProblem>(
-      loadGridProblem((testing::dataDir() / "open-4x4.map").string(),
-                      (testing::dataDir() / "open-4x4.scen").string(), 2, GridSettings{}));
+const Problem& planProblem() {
+  static const auto p = std::make_unique<Problem>(
+      loadMovingAiProblem((testing::dataDir() / "open-4x4.map").string(),
+                          (testing::dataDir() / "open-4x4.scen").string(), 2, GridSettings{}));
   return *p;
 }
 
@@ -113,7 +113,7 @@ void load(const std::string& format, const std::string& path) {
     loadMovingAiMap(path);
   } else if (format == "scen") {
     const Scenario scen = loadMovingAiScenario(path);
-    makeGridProblem(scenarioSetting(), scen, int(scen.entries.size()));
+    buildGridProblem(scenarioSetting(), scen, int(scen.entries.size()));
   } else if (format == "problem") {
     loadProblemFile(path);
   } else if (format == "urdf") {

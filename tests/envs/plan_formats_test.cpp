@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "envs/grid_problem.hpp"
+#include "envs/problem.hpp"
 #include "mrmp/error.hpp"
 #include "mrmp/validate.hpp"
 #include "solvers/solver_registry.hpp"
@@ -46,13 +46,13 @@ class PlanFormats : public ::testing::Test {
 
 std::string data(const std::string& name) { return (testing::dataDir() / name).string(); }
 
-GridProblem openProblem(int agents, int r) {
+Problem openProblem(int agents, int r) {
   GridSettings settings;
   settings.resolution = r;
-  return loadGridProblem(data("open-4x4.map"), data("open-4x4.scen"), agents, settings);
+  return loadMovingAiProblem(data("open-4x4.map"), data("open-4x4.scen"), agents, settings);
 }
 
-Solution solve(const GridProblem& p) {
+Solution solve(const Problem& p) {
   Termination termination;
   termination.setTimeLimit(30);
   const SolveResult result = makeSolver("cbs")->solve({p.instance, *p.conflicts, termination});
@@ -66,18 +66,18 @@ Solution trimmed(Solution s) {
 }
 
 /// Agent 0 of open-4x4.scen from (0,0) to (3,3): along row 0, then down column 3.
-Path rowThenColumn(const GridProblem& p) {
+Path rowThenColumn(const Problem& p) {
   Path path;
   const int cells[][2] = {{0, 0}, {1, 0}, {2, 0}, {3, 0}, {3, 1}, {3, 2}, {3, 3}};
   Timestep t = 0;
-  for (const auto& c : cells) path.push_back({p.setting->grid().cellVertex(c[0], c[1]), t++});
+  for (const auto& c : cells) path.push_back({p.setting->grid->cellVertex(c[0], c[1]), t++});
   return path;
 }
 
 TEST_F(PlanFormats, RoundTripsASolvedPlanAtResolutionsOneAndTwo) {
   for (const int r : {1, 2}) {
     SCOPED_TRACE("r=" + std::to_string(r));
-    const GridProblem p = openProblem(4, r);
+    const Problem p = openProblem(4, r);
     const Solution s = solve(p);
     savePathsPlan(p.instance, s, path("paths.txt"));
     PlanFileContext context{data("open-4x4.map"), "cbs", 1.5, r};
@@ -95,7 +95,7 @@ TEST_F(PlanFormats, RoundTripsASolvedPlanAtResolutionsOneAndTwo) {
 }
 
 TEST_F(PlanFormats, WritesTheFormatsOfCbsh2RtcAndTheVisualizer) {
-  const GridProblem p = openProblem(1, 1);
+  const Problem p = openProblem(1, 1);
   const Solution s = {rowThenColumn(p)};
   savePathsPlan(p.instance, s, path("paths.txt"));
   // Rows are y, columns x, each position followed by "->".
@@ -107,27 +107,27 @@ TEST_F(PlanFormats, WritesTheFormatsOfCbsh2RtcAndTheVisualizer) {
             "comp_time=2.000\nstarts=(0,0),\ngoals=(3,3),\nsolution=\n0:(0,0),\n1:(1,0),\n"
             "2:(2,0),\n3:(3,0),\n4:(3,1),\n5:(3,2),\n6:(3,3),\n");
   // At r = 2 the positions are lattice points: cell (x, y) is point (2x, 2y).
-  const GridProblem p2 = openProblem(1, 2);
-  const VertexId v = p2.setting->grid().cellVertex(1, 2);
+  const Problem p2 = openProblem(1, 2);
+  const VertexId v = p2.setting->grid->cellVertex(1, 2);
   savePathsPlan(p2.instance, {{{p2.instance.agents[0].start, 0}}}, path("r2.txt"));
   EXPECT_EQ(slurp(path("r2.txt")), "Agent 0: (0,0)->\n");
-  EXPECT_EQ(p2.setting->roadmap()->latticeX(v), 2);
-  EXPECT_EQ(p2.setting->roadmap()->latticeY(v), 4);
+  EXPECT_EQ(p2.setting->grid->roadmap->latticeX(v), 2);
+  EXPECT_EQ(p2.setting->grid->roadmap->latticeY(v), 4);
 }
 
 TEST_F(PlanFormats, ReadsTheOtherToolsFilesAsTheyWriteThem) {
-  const GridProblem p = openProblem(2, 1);
+  const Problem p = openProblem(2, 1);
   // CBSH2-RTC without a space after the colon; mapf-visualizer's own demo files have no header
   // and may carry orientations.
   const Solution a = loadPathsPlan(
       p.instance, write("a.txt", "Agent 1:(0,3)->(1,3)->\r\n\nAgent 0: (0,0) -> (0,1)\n"));
   ASSERT_EQ(a.size(), 2u);
   EXPECT_EQ(a[0].size(), 2u);
-  EXPECT_EQ(a[1][1].vertex, p.setting->grid().cellVertex(3, 1));
+  EXPECT_EQ(a[1][1].vertex, p.setting->grid->cellVertex(3, 1));
   const Solution b = loadVisualizerPlan(
       p.instance, write("b.txt", "0:(0,0,X_PLUS),(3,0,Y_MINUS),\n1:(1,0),(3,1)\n"));
   ASSERT_EQ(b.size(), 2u);
-  EXPECT_EQ(b[0][1].vertex, p.setting->grid().cellVertex(1, 0));
+  EXPECT_EQ(b[0][1].vertex, p.setting->grid->cellVertex(1, 0));
   EXPECT_EQ(b[1][1].time, 1);
 }
 
@@ -155,7 +155,7 @@ void expectErrors(const Instance& instance, const std::vector<Bad>& cases, PlanF
 }
 
 TEST_F(PlanFormats, MalformedPathsFilesNameTheLine) {
-  const GridProblem p = openProblem(2, 1);
+  const Problem p = openProblem(2, 1);
   const std::string one = "Agent 1: (0,3)->\n";
   expectErrors(p.instance,
                {
@@ -175,7 +175,7 @@ TEST_F(PlanFormats, MalformedPathsFilesNameTheLine) {
 }
 
 TEST_F(PlanFormats, MalformedVisualizerFilesNameTheLine) {
-  const GridProblem p = openProblem(2, 1);
+  const Problem p = openProblem(2, 1);
   const std::string steps = "0:(0,0),(3,0),\n1:(1,0),(3,1),\n";
   const PlanFileContext context{"maps/open-4x4.map", "", 0, 1};
   expectErrors(p.instance,
@@ -200,7 +200,7 @@ TEST_F(PlanFormats, MalformedVisualizerFilesNameTheLine) {
 TEST_F(PlanFormats, BlockedCellsAreNotVertices) {
   write("wall.map", "type octile\nheight 3\nwidth 3\nmap\n...\n.@.\n...\n");
   write("wall.scen", "version 1\n0\twall.map\t3\t3\t0\t0\t2\t2\t2.8\n");
-  const GridProblem p = loadGridProblem(path("wall.map"), path("wall.scen"), 1, GridSettings{});
+  const Problem p = loadMovingAiProblem(path("wall.map"), path("wall.scen"), 1, GridSettings{});
   expectErrors(p.instance, {{"blocked", "Agent 0: (0,0)->(1,1)->\n", 1, "not a roadmap vertex"}},
                PlanFormat::Paths, {}, *this);
 }

@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "envs/movingai.hpp"
+#include "envs/problem.hpp"
 #include "mrmp/error.hpp"
 #include "mrmp/validate.hpp"
 #include "roadmaps/hybrid_grid_roadmap.hpp"
@@ -35,7 +36,7 @@ class ProblemFile : public ::testing::Test {
   }
   // Loading `text` throws a ParseError at `line` whose message contains `needle`.
   void expectParseError(const std::string& text, int line, const std::string& needle,
-                        const ProblemFileOptions& options = {}) {
+                        const BuildOptions& options = {}) {
     try {
       loadProblemFile(write(text), options);
       ADD_FAILURE() << "no error for: " << needle;
@@ -46,7 +47,7 @@ class ProblemFile : public ::testing::Test {
   }
   // Loading `text` throws a BudgetError whose message contains `needle`.
   void expectOverBudget(const std::string& text, const std::string& needle,
-                        const ProblemFileOptions& options = {}) {
+                        const BuildOptions& options = {}) {
     try {
       loadProblemFile(write(text), options);
       ADD_FAILURE() << "no error for: " << needle;
@@ -76,9 +77,9 @@ std::string warehouse(int vertices, const std::string& edge_check) {
 }
 
 TEST_F(ProblemFile, MixedUrdfTeamOnPrmsIsSolvedByEverySolverWithoutSweptCollisions) {
-  const RobotProblem p = loadProblemFile(write(warehouse(120, "swept")));
+  const Problem p = loadProblemFile(write(warehouse(120, "swept")));
   EXPECT_EQ(p.instance.size(), 4u);
-  EXPECT_EQ(p.num_types, 3);
+  EXPECT_EQ(p.setting->types.size(), 3u);
   EXPECT_EQ(p.edge_check, EdgeCheck::Swept);
   EXPECT_FALSE(p.instance.roadmap(2).unitDurations() && p.instance.roadmap(0).unitDurations());
   for (const auto& name : solverNames()) {
@@ -96,8 +97,8 @@ TEST_F(ProblemFile, MixedUrdfTeamOnPrmsIsSolvedByEverySolverWithoutSweptCollisio
 
 TEST_F(ProblemFile, RoadmapsAreDeterministicForASeed) {
   const std::string file = write(warehouse(120, "midpoint"));
-  const RobotProblem a = loadProblemFile(file);
-  const RobotProblem b = loadProblemFile(file);
+  const Problem a = loadProblemFile(file);
+  const Problem b = loadProblemFile(file);
   for (AgentId i = 0; i < a.instance.size(); ++i) {
     const Roadmap& x = a.instance.roadmap(i);
     const Roadmap& y = b.instance.roadmap(i);
@@ -218,7 +219,7 @@ TEST_F(ProblemFile, RoadmapsOverTheBudgetAreErrorsBeforeBuilding) {
                        "roadmap: {kind: prm, vertices: 12000000, k: 1}\n",
                    "problem.yaml:5: roadmap.vertices 12,000,000 for 2 robot types (one roadmap "
                    "each) is 24,000,000 roadmap vertices, over the budget of 20,000,000");
-  ProblemFileOptions small;
+  BuildOptions small;
   small.budget = BuildBudget::forVertices(100);
   expectOverBudget(ws + "robots:\n" + disc + "roadmap: {kind: prmstar, vertices: 101}\n",
                    "roadmap.vertices 101 is over the budget of 100", small);
@@ -237,7 +238,7 @@ TEST_F(ProblemFile, ConflictTablesOverTheBudgetAreErrorsBeforeBuildingThem) {
   const std::string text = "workspace: {bounds: [0, 0, 10, 10]}\nrobots:\n" +
                            robot("d", "disc.urdf", "[1, 1, 0]", "[9, 9, 0]") +
                            "roadmap: {kind: prm, vertices: 100, k: 10, speed: 0.01}\n";
-  ProblemFileOptions small;
+  BuildOptions small;
   small.budget = BuildBudget::forVertices(20000);
   expectOverBudget(text, "problem.yaml: conflict tables: ", small);
   expectOverBudget(text,
@@ -279,7 +280,7 @@ TEST(OmplLattice, EqualsTheHybridGridRoadmapOnABundledMap) {
 
 TEST(ProblemFiles, BundledExamplesLoad) {
   for (const char* name : {"open-lattice.yaml"}) {
-    const RobotProblem p = loadProblemFile((kRoot / "examples/problems" / name).string());
+    const Problem p = loadProblemFile((kRoot / "examples/problems" / name).string());
     EXPECT_GT(p.instance.size(), 0u) << name;
   }
 }

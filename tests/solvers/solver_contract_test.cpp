@@ -7,7 +7,8 @@
 #include <random>
 
 #include "brute_force.hpp"
-#include "envs/grid_problem.hpp"
+#include "envs/lattice_conflict_checker.hpp"
+#include "envs/problem.hpp"
 #include "mrmp/error.hpp"
 #include "mrmp/validate.hpp"
 #include "solvers/solver_registry.hpp"
@@ -27,10 +28,10 @@ GridMap parseRows(const std::vector<std::string>& rows) {
   return m;
 }
 
-GridProblem makeProblem(const GridMap& map, int r, const std::vector<Cells>& agents) {
+Problem makeProblem(const GridMap& map, int r, const std::vector<Cells>& agents) {
   GridSettings settings;
   settings.resolution = r;
-  auto setting = std::make_shared<const GridSetting>(map, settings);
+  auto setting = buildGridSetting(map, settings);
   Scenario scen;
   scen.file = "test.scen";
   for (const Cells& c : agents) {
@@ -44,17 +45,17 @@ GridProblem makeProblem(const GridMap& map, int r, const std::vector<Cells>& age
     e.line = int(scen.entries.size()) + 2;
     scen.entries.push_back(e);
   }
-  return makeGridProblem(setting, scen, int(agents.size()));
+  return buildGridProblem(setting, scen, int(agents.size()));
 }
 
-SolveResult solveWith(const std::string& solver, const GridProblem& p, double seconds,
+SolveResult solveWith(const std::string& solver, const Problem& p, double seconds,
                       const ParamList& params = {}) {
   auto s = makeSolver(solver, params);
   Termination term = Termination::after(seconds);
   return s->solve(SolveInput{p.instance, *p.conflicts, term, nullptr});
 }
 
-void expectValid(const GridProblem& p, const SolveResult& r) {
+void expectValid(const Problem& p, const SolveResult& r) {
   const ValidationResult v = validateSolution(p.instance, r.solution, *p.geometry);
   EXPECT_TRUE(v.valid) << v.violation;
 }
@@ -62,7 +63,7 @@ void expectValid(const GridProblem& p, const SolveResult& r) {
 TEST(SolverContract, PassingBayHasKnownOptimum) {
   // A corridor with one side pocket: one agent must step aside, two extra moves.
   const GridMap map = parseRows({"......", "@@.@@@"});
-  const GridProblem p = makeProblem(map, 1, {{0, 0, 5, 0}, {5, 0, 0, 0}});
+  const Problem p = makeProblem(map, 1, {{0, 0, 5, 0}, {5, 0, 0, 0}});
   for (const auto& name : solverNames()) {
     SCOPED_TRACE(name);
     const SolveResult r = solveWith(name, p, 10);
@@ -103,7 +104,7 @@ TEST(SolverContract, AgreesWithBruteForceOnRandomTinyInstances) {
       const auto g = free_cells[(a + 1 + trial % 2) % free_cells.size()];
       cells.push_back({s.first, s.second, g.first, g.second});
     }
-    GridProblem p;
+    Problem p;
     try {
       p = makeProblem(map, r, cells);
     } catch (const InputError&) {
@@ -142,14 +143,14 @@ TEST(SolverContract, ResolutionFourNeighboursMustKeepApart) {
   // At r = 4 agents a quarter cell apart conflict: a 3x1 corridor with agents at both ends that
   // want to swap has no solution at all (they cannot pass within one cell's width).
   const GridMap map(3, 1);
-  const GridProblem p = makeProblem(map, 4, {{0, 0, 2, 0}, {2, 0, 0, 0}});
+  const Problem p = makeProblem(map, 4, {{0, 0, 2, 0}, {2, 0, 0, 0}});
   EXPECT_FALSE(testing::bruteForceOptimum(p.instance, *p.geometry));
   // PP cannot prove that: it has tried its orders, nothing more.
   EXPECT_EQ(solveWith("pp", p, 5).status, SolveStatus::Exhausted);
   const SolveResult cbs = solveWith("cbs", p, 0.5);
   EXPECT_EQ(cbs.status, SolveStatus::Timeout);
   // Moving in the same direction, one cell apart, is fine.
-  const GridProblem q = makeProblem(GridMap(4, 1), 4, {{1, 0, 3, 0}, {0, 0, 2, 0}});
+  const Problem q = makeProblem(GridMap(4, 1), 4, {{1, 0, 3, 0}, {0, 0, 2, 0}});
   const auto opt = testing::bruteForceOptimum(q.instance, *q.geometry);
   ASSERT_TRUE(opt);
   EXPECT_EQ(*opt, 16);  // 2 cells each, 4 timesteps per cell
@@ -166,7 +167,7 @@ TEST(SolverContract, IncompleteSolversReportExhaustedWhereCbsSolves) {
   // goes first takes the straight path and the other can neither pass it nor reach the pocket
   // in time, so no total priority order has a solution; CBS lets one agent wait in the pocket.
   const GridMap map = parseRows({"...", "@.@"});
-  const GridProblem p = makeProblem(map, 1, {{0, 0, 2, 0}, {2, 0, 0, 0}});
+  const Problem p = makeProblem(map, 1, {{0, 0, 2, 0}, {2, 0, 0, 0}});
   const auto optimum = testing::bruteForceOptimum(p.instance, *p.geometry);
   ASSERT_TRUE(optimum);
   const SolveResult cbs = solveWith("cbs", p, 10);
@@ -186,7 +187,7 @@ TEST(SolverContract, CbsCutByTheExpansionLimitIsExhaustedNotInfeasible) {
   // The corridor swap has no solution, but with an expansion limit CBS's low level gives up
   // rather than proving a branch empty: what remains is no proof. With 3 expansions the root's
   // search fails; with 10 the root is planned and every branch below it is cut.
-  const GridProblem p = makeProblem(GridMap(6, 1), 1, {{0, 0, 5, 0}, {5, 0, 0, 0}});
+  const Problem p = makeProblem(GridMap(6, 1), 1, {{0, 0, 5, 0}, {5, 0, 0, 0}});
   const SolveResult at_root = solveWith("cbs", p, 10, {{"ll_max_expansions", "3"}});
   EXPECT_EQ(at_root.status, SolveStatus::Exhausted) << toString(at_root.status);
   EXPECT_EQ(at_root.stats.hl_expanded, 0u);
@@ -218,7 +219,7 @@ TEST(SolverContract, UnreachableGoalIsInfeasibleBeforeSearch) {
 
 TEST(SolverContract, NodeLimitAndStopFlagEndTheSearch) {
   const GridMap map(3, 1);
-  const GridProblem p = makeProblem(map, 1, {{0, 0, 2, 0}, {2, 0, 0, 0}});  // no solution
+  const Problem p = makeProblem(map, 1, {{0, 0, 2, 0}, {2, 0, 0, 0}});  // no solution
   for (const auto& name : {"cbs", "cbswp", "pbs"}) {
     auto s = makeSolver(name);
     Termination limit;

@@ -5,7 +5,7 @@
 
 #include <map>
 
-#include "envs/grid_problem.hpp"
+#include "envs/problem.hpp"
 #include "experiments/report_data.hpp"
 #include "mrmp/validate.hpp"
 #include "solvers/solver_registry.hpp"
@@ -32,22 +32,21 @@ std::vector<Row> readSample(const std::filesystem::path& file) {
 }
 
 // Grid settings by (map, resolution), built once each.
-using Settings = std::map<std::pair<std::string, int>, std::shared_ptr<const GridSetting>>;
+using Settings = std::map<std::pair<std::string, int>, std::shared_ptr<const ProblemSetting>>;
 
 // Agents 1..agents of `scenario` on `map` at resolution r, the setting built once per (map, r).
-GridProblem studyProblem(const std::filesystem::path& movingai, const std::string& map, int r,
-                         int scenario, int agents, Settings& settings) {
+Problem studyProblem(const std::filesystem::path& movingai, const std::string& map, int r,
+                     int scenario, int agents, Settings& settings) {
   auto& setting = settings[{map, r}];
   if (!setting) {
     GridSettings s;
     s.resolution = r;
-    setting = std::make_shared<const GridSetting>(
-        loadMovingAiMap((movingai / "maps" / (map + ".map")).string()), s);
+    setting = buildGridSetting(loadMovingAiMap((movingai / "maps" / (map + ".map")).string()), s);
   }
   const Scenario scen = loadMovingAiScenario(
       (movingai / "scen-random" / (map + "-random-" + std::to_string(scenario) + ".scen"))
           .string());
-  return makeGridProblem(setting, scen, agents);
+  return buildGridProblem(setting, scen, agents);
 }
 
 TEST(StudySample, CbsCostsEqualTheStudysAndCbswpNeverBeatsThem) {
@@ -71,8 +70,7 @@ TEST(StudySample, CbsCostsEqualTheStudysAndCbswpNeverBeatsThem) {
     const auto key = std::make_tuple(row.map, row.r, row.scenario, row.agents);
     if (row.algorithm == "cbswp" && !cbs_cost.count(key)) continue;
     ++n;
-    const GridProblem p =
-        studyProblem(movingai, row.map, row.r, row.scenario, row.agents, settings);
+    const Problem p = studyProblem(movingai, row.map, row.r, row.scenario, row.agents, settings);
     auto solver = makeSolver(row.algorithm);
     Termination term = Termination::after(30);
     const SolveResult res = solver->solve(SolveInput{p.instance, *p.conflicts, term, nullptr});
@@ -117,7 +115,7 @@ TEST(StudySample, TieBreakingUnderTheConflictModelKeepsHardTreesSmall) {
   for (const Case& c : cases) {
     SCOPED_TRACE(c.map + " r=" + std::to_string(c.r) + " scen " + std::to_string(c.scenario) +
                  " k=" + std::to_string(c.agents) + " " + c.solver);
-    const GridProblem p = studyProblem(movingai, c.map, c.r, c.scenario, c.agents, settings);
+    const Problem p = studyProblem(movingai, c.map, c.r, c.scenario, c.agents, settings);
     Termination term = Termination::after(120);
     term.setNodeLimit(2000);
     const SolveResult res =

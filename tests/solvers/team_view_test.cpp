@@ -8,7 +8,7 @@
 #include <map>
 #include <random>
 
-#include "envs/grid_problem.hpp"
+#include "envs/problem.hpp"
 
 namespace mrmp {
 namespace {
@@ -115,11 +115,11 @@ TEST(ConflictAvoidanceTable, AgreesWithAReferenceModelUnderRandomAddsAndRemoves)
   }
 }
 
-GridProblem openProblem(int resolution, int agents) {
+Problem openProblem(int resolution, int agents) {
   GridMap map(6, 6);
   GridSettings settings;
   settings.resolution = resolution;
-  auto setting = std::make_shared<const GridSetting>(map, settings);
+  auto setting = buildGridSetting(map, settings);
   Scenario scen;
   scen.file = "view.scen";
   const int cells[4][4] = {{0, 0, 5, 5}, {5, 0, 0, 5}, {0, 5, 5, 0}, {5, 5, 0, 0}};
@@ -133,7 +133,7 @@ GridProblem openProblem(int resolution, int agents) {
     e.line = i + 2;
     scen.entries.push_back(e);
   }
-  return makeGridProblem(setting, scen, agents);
+  return buildGridProblem(setting, scen, agents);
 }
 
 // A path of `steps` moves along the roadmap's first edges from `start`.
@@ -147,7 +147,7 @@ Path walk(const Roadmap& r, VertexId start, int steps) {
 }
 
 TEST(TeamView, FollowsThePathsItIsGivenAndCountsGeometricNeighbours) {
-  const GridProblem p = openProblem(4, 3);
+  const Problem p = openProblem(4, 3);
   const Roadmap& r = p.instance.roadmap(0);
   const ConflictChecker& checker = *p.conflicts;
   EXPECT_EQ(checker.robotType(0), checker.robotType(2));
@@ -203,7 +203,7 @@ TEST(TeamView, FollowsThePathsItIsGivenAndCountsGeometricNeighbours) {
 }
 
 TEST(TeamView, WithoutAvoidanceKeepsReservationsOnly) {
-  const GridProblem p = openProblem(2, 2);
+  const Problem p = openProblem(2, 2);
   TeamView view(*p.conflicts, p.instance, false);
   view.set(1, 0, walk(p.instance.roadmap(1), p.instance.agents[1].start, 2));
   EXPECT_EQ(view.avoidance(0), nullptr);

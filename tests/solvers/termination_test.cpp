@@ -8,7 +8,7 @@
 #include <chrono>
 #include <thread>
 
-#include "envs/grid_problem.hpp"
+#include "envs/problem.hpp"
 #include "mrmp/error.hpp"
 #include "solvers/distance_table.hpp"
 #include "solvers/solver_registry.hpp"
@@ -17,10 +17,10 @@ namespace mrmp {
 namespace {
 
 // An open 64 x 64 map at r = 8: 505 x 505 = 255025 vertices; ten agents across it.
-GridProblem largeProblem() {
+Problem largeProblem() {
   GridSettings settings;
   settings.resolution = 8;
-  auto setting = std::make_shared<const GridSetting>(GridMap(64, 64), settings);
+  auto setting = buildGridSetting(GridMap(64, 64), settings);
   Scenario scen;
   scen.file = "large.scen";
   for (int i = 0; i < 10; ++i) {
@@ -34,11 +34,10 @@ GridProblem largeProblem() {
     e.line = i + 2;
     scen.entries.push_back(e);
   }
-  return makeGridProblem(setting, scen, 10);
+  return buildGridProblem(setting, scen, 10);
 }
 
-void expectStoppedBeforeAnySearch(const GridProblem& p, const Termination& term,
-                                  SolveStatus expected) {
+void expectStoppedBeforeAnySearch(const Problem& p, const Termination& term, SolveStatus expected) {
   for (const auto& name : solverNames()) {
     SCOPED_TRACE(name);
     DistanceCache cache;
@@ -52,8 +51,8 @@ void expectStoppedBeforeAnySearch(const GridProblem& p, const Termination& term,
 }
 
 TEST(SolverTermination, PassedDeadlineIsATimeoutWithoutDistanceTables) {
-  const GridProblem p = largeProblem();
-  ASSERT_GT(p.setting->roadmap()->numVertices(), 250000u);
+  const Problem p = largeProblem();
+  ASSERT_GT(p.setting->grid->roadmap->numVertices(), 250000u);
   Termination term;
   term.setTimeLimit(1e-6);
   std::this_thread::sleep_for(std::chrono::milliseconds(2));
@@ -61,7 +60,7 @@ TEST(SolverTermination, PassedDeadlineIsATimeoutWithoutDistanceTables) {
 }
 
 TEST(SolverTermination, SetStopFlagIsInterruptedWithoutDistanceTables) {
-  const GridProblem p = largeProblem();
+  const Problem p = largeProblem();
   std::atomic<bool> stop{true};
   Termination term;
   term.setStopFlag(&stop);
@@ -71,7 +70,7 @@ TEST(SolverTermination, SetStopFlagIsInterruptedWithoutDistanceTables) {
 TEST(SolverTermination, CachedTablesAreUsedButNoSearchStarts) {
   // Tables already in the cache (as a sweep precomputes them) are taken; the first missing one
   // stops the session.
-  const GridProblem p = largeProblem();
+  const Problem p = largeProblem();
   DistanceCache cache;
   for (AgentId a = 0; a < 3; ++a) {
     cache.get(*p.instance.agents[a].roadmap, p.instance.agents[a].goal);
@@ -87,8 +86,8 @@ TEST(SolverTermination, CachedTablesAreUsedButNoSearchStarts) {
 }
 
 TEST(DistanceTableTermination, StopsWithInterruptedAndIsNotCached) {
-  const GridProblem p = largeProblem();
-  const Roadmap& roadmap = *p.setting->roadmap();
+  const Problem p = largeProblem();
+  const Roadmap& roadmap = *p.setting->grid->roadmap;
   const VertexId goal = p.instance.agents[0].goal;
   std::atomic<bool> stop{true};
   Termination term;
