@@ -7,3 +7,4 @@ mrmp_add_test(envs_roadmap_conflict_checker_test SOURCES roadmap_conflict_checke
 mrmp_add_test(envs_problem_file_test SOURCES problem_file_test.cpp LIBS mrmp::envs mrmp::solvers)
 mrmp_add_test(envs_problem_generator_test SOURCES problem_generator_test.cpp LIBS mrmp::envs yaml-cpp)
 mrmp_add_test(envs_plan_formats_test SOURCES plan_formats_test.cpp LIBS mrmp::envs mrmp::solvers)
+mrmp_add_test(envs_problem_test SOURCES problem_test.cpp LIBS mrmp::envs mrmp::solvers)
