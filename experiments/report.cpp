@@ -1,19 +1,31 @@
 #include "experiments/report.hpp"
 
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cctype>
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <optional>
+#include <utility>
+#include <vector>
 
 #include "envs/movingai.hpp"
 #include "experiments/csv_table.hpp"
 #include "experiments/map_topology.hpp"
 #include "experiments/report_data.hpp"
 #include "experiments/report_figures.hpp"
+#include "experiments/report_index.hpp"
 #include "mrmp/error.hpp"
 #include "roadmaps/hybrid_grid_roadmap.hpp"
+
+extern char** environ;
 
 namespace mrmp {
 namespace {
@@ -88,43 +100,61 @@ class MapFiles {
   std::map<std::pair<std::string, int>, std::optional<std::size_t>> counts_;
 };
 
-std::string summaryMarkdown(const std::vector<SummaryRow>& rows,
-                            const std::vector<std::string>& solvers) {
-  std::string md = "| map | r | vertices |";
-  std::string rule = "|---|---:|---:|";
-  for (const auto& s : solvers) {
-    md += " " + solverDisplayName(s) + " min | " + solverDisplayName(s) + " max |";
-    rule += "---:|---:|";
+/// `program` as run: itself when it names a path, else the first executable of that name in
+/// PATH; empty when there is none.
+std::string findProgram(const std::string& program) {
+  if (program.find('/') != std::string::npos) {
+    return ::access(program.c_str(), X_OK) == 0 ? program : std::string();
   }
-  md += "\n" + rule + "\n";
-  if (solvers.empty()) return md;
-  for (std::size_t i = 0; i < rows.size(); i += solvers.size()) {
-    const SummaryRow& first = rows[i];
-    md += "| " + first.map + " | " + std::to_string(first.resolution) + " | " +
-          (first.vertices ? std::to_string(*first.vertices) : "") + " |";
-    for (std::size_t j = 0; j < solvers.size(); ++j) {
-      md += " " + std::to_string(rows[i + j].min_agents) + " | " +
-            std::to_string(rows[i + j].max_agents) + " |";
-    }
-    md += "\n";
+  const char* path = std::getenv("PATH");
+  std::string dirs = path ? path : "/usr/local/bin:/usr/bin:/bin";
+  std::size_t begin = 0;
+  while (begin <= dirs.size()) {
+    const std::size_t end = std::min(dirs.find(':', begin), dirs.size());
+    const std::string dir = dirs.substr(begin, end - begin);
+    const std::string candidate = (dir.empty() ? std::string(".") : dir) + "/" + program;
+    if (::access(candidate.c_str(), X_OK) == 0 && !fs::is_directory(candidate)) return candidate;
+    begin = end + 1;
   }
-  return md;
+  return {};
 }
 
-/// A figure of the index: its title and file (relative to the report folder), or why absent.
-struct FigureEntry {
-  std::string title;
-  std::string file;
-};
-
-struct Section {
-  std::string heading;
-  std::vector<FigureEntry> figures;
-};
+/// Runs `converter -f pdf -o pdf svg` (no shell; its output discarded). Throws InputError naming
+/// the figure when it cannot be started or fails.
+void convertToPdf(const std::string& converter, const fs::path& svg, const fs::path& pdf) {
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  std::vector<std::string> args = {converter, "-f", "pdf", "-o", pdf.string(), svg.string()};
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = -1;
+  const int err = ::posix_spawn(&pid, converter.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (err != 0) {
+    throw InputError(svg.string() + ": cannot run " + converter + " (" + std::strerror(err) + ")");
+  }
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    throw InputError(svg.string() + ": " + converter + " failed to make " +
+                     pdf.filename().string() +
+                     (WIFEXITED(status) ? " (exit code " + std::to_string(WEXITSTATUS(status)) + ")"
+                                        : " (killed by a signal)"));
+  }
+}
 
 }  // namespace
 
 ReportOutcome writeReport(const ReportOptions& options) {
+  if (!(options.figure_width_in >= 1.0 && options.figure_width_in <= 20.0)) {
+    throw InputError("--figure-width: must be in [1, 20] inches (got " +
+                     std::to_string(options.figure_width_in) + ")");
+  }
   const ReportData data = loadReportData(options.results);
   std::error_code ec;
   const fs::path out = options.out_dir;
@@ -144,34 +174,62 @@ ReportOutcome writeReport(const ReportOptions& options) {
                           std::to_string(s.instances_solved)});
   }
   writeCsv(table, (out / "summary.csv").string());
-  const std::string markdown = summaryMarkdown(summary, data.solvers);
-  writeText(out / "summary.md", "# Summary (Table II)\n\n" + markdown);
+  writeText(out / "summary.md",
+            "# Summary (Table II)\n\n" + summaryMarkdown(summary, data.solvers));
 
   ReportOutcome result;
   result.summary_rows = summary.size();
-  std::vector<Section> sections;
+  std::string converter;
+  if (!options.pdf_converter.empty()) {
+    converter = findProgram(options.pdf_converter);
+    if (converter.empty()) {
+      result.note = options.pdf_converter +
+                    " not found: figures written as SVG only (Debian: apt-get install "
+                    "librsvg2-bin for PDFs)";
+    }
+  }
+  const std::map<std::string, SolverStyle> styles = solverStyles(data.solvers);
+  const std::string optimal = optimalSolver(data.solvers);
+  const FigureOptions figure{options.figure_width_in, options.titles};
+  ReportIndex index;
+  index.data = &data;
+  index.results = options.results;
+  index.summary = &summary;
+  index.styles = &styles;
+  index.pdf_note = result.note;
   const auto addFigures = [&](const std::string& heading, const std::string& stem,
                               const std::vector<const ReportRecord*>& records) {
-    Section section{heading, {}};
-    const SvgPlot plots[] = {runtimePlot(records, data.solvers, heading),
-                             successPlot(records, data.solvers, heading),
-                             costRatioPlot(records, heading)};
-    const char* kinds[] = {"runtime", "success", "cost-ratio"};
-    const char* titles[] = {"instances solved vs. time", "success rate vs. agents",
-                            "CBSw/P / CBS sum of costs"};
-    for (int i = 0; i < 3; ++i) {
-      if (plots[i].empty()) {
-        section.figures.push_back({titles[i], ""});
+    ReportSection section{heading, {}};
+    std::vector<std::pair<std::string, SvgPlot>> plots;
+    plots.emplace_back("runtime", runtimePlot(records, data.solvers, styles, heading, figure));
+    plots.emplace_back("success", successPlot(records, data.solvers, styles, heading, figure));
+    for (const std::string& s : data.solvers) {
+      if (optimal.empty() || s == optimal) continue;
+      plots.emplace_back("cost-ratio-" + s,
+                         costRatioPlot(records, s, optimal, styles, heading, figure));
+    }
+    for (const auto& [kind, plot] : plots) {
+      // The caption is the title without the section heading, which the index shows above.
+      const std::string caption =
+          plot.title().substr(std::min(plot.title().size(), heading.size() + 2));
+      if (plot.empty()) {
+        section.figures.push_back({caption, "", "", ""});
         continue;
       }
-      const std::string file = "figures/" + safeName(stem) + "-" + kinds[i] + ".svg";
-      writeText(out / file, plots[i].render());
-      section.figures.push_back({titles[i], file});
+      const std::string file = "figures/" + safeName(stem) + "-" + safeName(kind);
+      writeText(out / (file + ".svg"), plot.render());
       ++result.figures;
+      std::string pdf;
+      if (!converter.empty()) {
+        convertToPdf(converter, out / (file + ".svg"), out / (file + ".pdf"));
+        pdf = file + ".pdf";
+        ++result.pdfs;
+      }
+      const bool ratio = kind.rfind("cost-ratio", 0) == 0;
+      section.figures.push_back({caption, ratio ? plot.note() : "", file + ".svg", pdf});
     }
-    sections.push_back(std::move(section));
+    index.sections.push_back(std::move(section));
   };
-  const std::vector<std::string> map_names = orderedMaps(data);
   for (const std::string& group : topologyGroups()) {
     std::vector<const ReportRecord*> records;
     for (const ReportRecord& r : data.records) {
@@ -179,44 +237,15 @@ ReportOutcome writeReport(const ReportOptions& options) {
     }
     if (!records.empty()) addFigures("group " + group, "group-" + group, records);
   }
-  for (const std::string& map : map_names) {
+  for (const std::string& map : orderedMaps(data)) {
     std::vector<const ReportRecord*> records;
     for (const ReportRecord& r : data.records) {
       if (r.map == map) records.push_back(&r);
     }
     addFigures(map + " (" + topologyGroup(map) + ")", "map-" + map, records);
   }
-
-  std::size_t solved = 0;
-  for (const ReportRecord& r : data.records) solved += r.solved ? 1 : 0;
-  std::string md = "# Experiment report\n\nSource: `" + options.results + "` (" +
-                   std::to_string(data.records.size()) + " rows, " + std::to_string(solved) +
-                   " solved" +
-                   (data.invalid ? ", " + std::to_string(data.invalid) +
-                                       " solved with an INVALID solution, counted as unsolved"
-                                 : "") +
-                   ").\n\n- [summary.csv](summary.csv), [summary.md](summary.md)\n\n" + markdown;
-  std::string html =
-      "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>Experiment report</title>"
-      "</head>\n<body>\n<h1>Experiment report</h1>\n<p>Source: <code>" +
-      xmlEscape(options.results) + "</code>. <a href=\"summary.csv\">summary.csv</a>, <a " +
-      "href=\"summary.md\">summary.md</a>, <a href=\"index.md\">index.md</a></p>\n";
-  for (const Section& s : sections) {
-    md += "\n## " + s.heading + "\n\n";
-    html += "<h2>" + xmlEscape(s.heading) + "</h2>\n";
-    for (const FigureEntry& f : s.figures) {
-      if (f.file.empty()) {
-        md += "- " + f.title + ": no data\n";
-        continue;
-      }
-      md += "- [" + f.title + "](" + f.file + ")\n";
-      html += "<img src=\"" + xmlEscape(f.file) + "\" alt=\"" + xmlEscape(f.title) +
-              "\" width=\"645\">\n";
-    }
-  }
-  html += "</body></html>\n";
-  writeText(out / "index.md", md);
-  writeText(out / "index.html", html);
+  writeText(out / "index.md", indexMarkdown(index));
+  writeText(out / "index.html", indexHtml(index));
   result.index = (out / "index.html").string();
   return result;
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <map>
 #include <set>
 
@@ -35,6 +36,15 @@ double toDouble(const CsvTable& t, std::size_t row, std::size_t col) {
   }
   throw ParseError(t.file, t.lines[row],
                    "column " + t.header[col] + ": expected a number, got '" + s + "'");
+}
+
+std::uint64_t toCount(const CsvTable& t, std::size_t row, std::size_t col) {
+  const std::string& s = t.rows[row][col];
+  std::uint64_t v = 0;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (!s.empty() && ec == std::errc() && end == s.data() + s.size()) return v;
+  throw ParseError(t.file, t.lines[row],
+                   "column " + t.header[col] + ": expected a whole number, got '" + s + "'");
 }
 
 int solverRank(const std::string& label) {
@@ -74,7 +84,19 @@ ReportData loadReportData(const std::string& path) {
   const int valid = t.column("valid");
   const int params = t.column("params");
   const int seed = t.column("seed");
+  const int makespan = t.column("makespan");
+  const int peak = t.column("peak_rss_mb");
+  const int time_limit = t.column("time_limit");
+  const int edge_check = t.column("edge_check");
+  const int git = t.column("git_revision");
+  const int host = t.column("host");
+  const int timestamp = t.column("timestamp");
   data.study_format = status < 0;
+  // A column's field in row i, or empty when the file has no such column.
+  const auto field = [&t](std::size_t i, int c) -> const std::string& {
+    static const std::string kNone;
+    return c < 0 ? kNone : t.rows[i][std::size_t(c)];
+  };
 
   std::set<std::string> seeds;
   std::map<std::string, std::set<std::string>> params_of;
@@ -106,6 +128,28 @@ ReportData loadReportData(const std::string& path) {
       }
     }
     if (r.solved && has_cost) r.cost = toDouble(t, i, col[6]);
+    r.scenario = toInt(t, i, col[2]);
+    r.status = data.study_format ? (has_cost ? "solved" : "") : row[std::size_t(status)];
+    r.evaluated_nodes = toCount(t, i, col[7]);
+    r.total_nodes = toCount(t, i, col[8]);
+    if (!field(i, makespan).empty()) r.makespan = (long long)toCount(t, i, std::size_t(makespan));
+    if (!field(i, peak).empty()) r.peak_rss_mb = toDouble(t, i, std::size_t(peak));
+    r.params = field(i, params);
+    r.seed = field(i, seed);
+    if (!field(i, time_limit).empty()) r.time_limit_s = toDouble(t, i, std::size_t(time_limit));
+
+    ReportSettings& st = data.settings;
+    if (params >= 0) st.params[r.solver].insert(r.params);
+    if (r.time_limit_s) st.time_limits_s.insert(*r.time_limit_s);
+    for (const auto& [c, into] :
+         {std::pair{git, &st.git_revisions}, std::pair{host, &st.hosts}, std::pair{seed, &st.seeds},
+          std::pair{edge_check, &st.edge_checks}}) {
+      if (!field(i, c).empty()) into->insert(field(i, c));
+    }
+    if (const std::string& ts = field(i, timestamp); !ts.empty()) {
+      if (st.first_timestamp.empty() || ts < st.first_timestamp) st.first_timestamp = ts;
+      if (ts > st.last_timestamp) st.last_timestamp = ts;
+    }
     labels.insert(r.solver);
     data.records.push_back(std::move(r));
   }

@@ -3,8 +3,11 @@
 /// A results CSV as the report sees it, and its Table II style summary.
 
 #include <cstddef>
+#include <cstdint>
 #include <functional>
+#include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -20,6 +23,28 @@ struct ReportRecord {
   bool solved = false;  ///< solved, with a solution not found invalid
   double time_s = 0.0;
   std::optional<double> cost;  ///< sum of costs in cell units, when solved
+  int scenario = 0;            ///< the scenario column
+  std::string status;          ///< the status column ("solved" or empty in the study's files)
+  std::uint64_t evaluated_nodes = 0;
+  std::uint64_t total_nodes = 0;
+  std::optional<long long> makespan;   ///< timesteps, when the file has it
+  std::optional<double> peak_rss_mb;   ///< when the file has it
+  std::string params;                  ///< "k=v;k=v" (empty when not recorded)
+  std::string seed;                    ///< empty when not recorded
+  std::optional<double> time_limit_s;  ///< when recorded
+};
+
+/// The sweep's settings, gathered from the provenance columns of its rows (result_row.hpp); every
+/// set is empty for the study's files, which do not record them.
+struct ReportSettings {
+  std::map<std::string, std::set<std::string>> params;  ///< solver label -> its "k=v;k=v" sets
+  std::set<double> time_limits_s;
+  std::set<std::string> git_revisions;
+  std::set<std::string> hosts;
+  std::set<std::string> seeds;
+  std::set<std::string> edge_checks;
+  std::string first_timestamp;  ///< earliest row timestamp (ISO 8601 sorts as text)
+  std::string last_timestamp;
 };
 
 /// The rows of a results file.
@@ -31,6 +56,7 @@ struct ReportData {
   /// one algorithm ran with several parameter sets; cbs and cbswp first, then by name.
   std::vector<std::string> solvers;
   std::size_t invalid = 0;  ///< solved rows with valid=false (counted as not solved)
+  ReportSettings settings;  ///< from the provenance columns
 };
 
 /// Lower-case `name`; in the study's format "pbs" (its name for CBSw/P) becomes "cbswp". Our

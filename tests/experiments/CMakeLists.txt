@@ -16,3 +16,9 @@ set_tests_properties(slurm_campaign PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 P
 mrmp_add_test(experiments_hostile_results_test SOURCES hostile_results_test.cpp
               LIBS mrmp::experiments mrmp::envs)
 add_dependencies(experiments_hostile_results_test mrmp_cli)
+mrmp_add_test(experiments_report_paper_test SOURCES report_paper_test.cpp
+              LIBS mrmp::experiments mrmp::envs)
+add_dependencies(experiments_report_paper_test mrmp_cli)
+mrmp_add_test(experiments_report_ompl_log_test SOURCES report_ompl_log_test.cpp
+              LIBS mrmp::experiments mrmp::envs)
+add_dependencies(experiments_report_ompl_log_test mrmp_cli)

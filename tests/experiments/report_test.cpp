@@ -59,7 +59,7 @@ TEST(Report, SyntheticStudyCsvGivesKnownMinMax) {
   const std::string index = testing::slurp(dir / "out/index.md");
   for (const char* f :
        {"summary.csv", "figures/group-empty-runtime.svg", "figures/map-empty-8-8-success.svg",
-        "figures/map-empty-8-8-cost-ratio.svg"}) {
+        "figures/map-empty-8-8-cost-ratio-cbswp.svg"}) {
     EXPECT_NE(index.find(f), std::string::npos) << f;
     if (std::string(f).find(".svg") != std::string::npos) {
       const std::string svg = testing::slurp(dir / ("out/" + std::string(f)));
