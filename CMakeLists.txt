@@ -37,6 +37,7 @@ add_library(mrmp_ompl INTERFACE)
 target_include_directories(mrmp_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(mrmp_ompl INTERFACE ${OMPL_LIBRARIES} Boost::serialization Boost::filesystem
                                           Boost::system)
+install(TARGETS mrmp_ompl mrmp_warnings EXPORT mrmpTargets)
 
 add_subdirectory(mrmp core)  # binary dir "core": build/mrmp is the CLI
 add_subdirectory(geometry)
@@ -47,6 +48,17 @@ add_subdirectory(solvers)
 add_subdirectory(analysis)
 add_subdirectory(experiments)
 add_subdirectory(cli)
+
+# find_package(mrmp): the exported targets, a package configuration and its version.
+include(CMakePackageConfigHelpers)
+set(MRMP_CMAKE_DIR lib/cmake/mrmp)
+install(EXPORT mrmpTargets NAMESPACE mrmp:: DESTINATION ${MRMP_CMAKE_DIR})
+configure_package_config_file(cmake/mrmpConfig.cmake.in ${PROJECT_BINARY_DIR}/mrmpConfig.cmake
+                              INSTALL_DESTINATION ${MRMP_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/mrmpConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/mrmpConfig.cmake ${PROJECT_BINARY_DIR}/mrmpConfigVersion.cmake
+        DESTINATION ${MRMP_CMAKE_DIR})
 
 if(MRMP_BUILD_TESTS)
   enable_testing()

@@ -1,4 +1,4 @@
-#include "analysis/betweenness.hpp"
+#include "mrmp/analysis/betweenness.hpp"
 
 #include <algorithm>
 #include <chrono>

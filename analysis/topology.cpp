@@ -1,4 +1,4 @@
-#include "analysis/topology.hpp"
+#include "mrmp/analysis/topology.hpp"
 
 #include <algorithm>
 #include <cmath>

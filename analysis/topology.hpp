@@ -29,7 +29,7 @@
 #include <thread>
 #include <vector>
 
-#include "analysis/betweenness.hpp"
+#include "mrmp/analysis/betweenness.hpp"
 #include "mrmp/grid_map.hpp"
 #include "mrmp/roadmap.hpp"
 

@@ -20,10 +20,10 @@
 #include <string>
 #include <vector>
 
-#include "analysis/betweenness.hpp"
-#include "envs/movingai.hpp"
+#include "mrmp/analysis/betweenness.hpp"
+#include "mrmp/envs/movingai.hpp"
 #include "mrmp/error.hpp"
-#include "roadmaps/hybrid_grid_roadmap.hpp"
+#include "mrmp/roadmaps/hybrid_grid_roadmap.hpp"
 
 namespace fs = std::filesystem;
 

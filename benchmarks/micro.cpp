@@ -4,11 +4,11 @@
 
 #include <benchmark/benchmark.h>
 
-#include "envs/map_generator.hpp"
-#include "envs/problem.hpp"
-#include "solvers/solver_registry.hpp"
-#include "solvers/space_time_astar.hpp"
-#include "solvers/team_view.hpp"
+#include "mrmp/envs/map_generator.hpp"
+#include "mrmp/envs/problem.hpp"
+#include "mrmp/solvers/solver_registry.hpp"
+#include "mrmp/solvers/space_time_astar.hpp"
+#include "mrmp/solvers/team_view.hpp"
 
 namespace {
 

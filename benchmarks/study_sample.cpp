@@ -20,11 +20,11 @@
 #include <iostream>
 #include <map>
 
-#include "envs/problem.hpp"
-#include "experiments/report_data.hpp"
+#include "mrmp/envs/problem.hpp"
+#include "mrmp/experiments/report_data.hpp"
 #include "mrmp/error.hpp"
 #include "mrmp/validate.hpp"
-#include "solvers/solver_registry.hpp"
+#include "mrmp/solvers/solver_registry.hpp"
 
 namespace fs = std::filesystem;
 

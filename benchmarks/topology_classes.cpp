@@ -16,12 +16,12 @@
 #include <string>
 #include <vector>
 
-#include "analysis/topology.hpp"
-#include "envs/map_generator.hpp"
-#include "envs/movingai.hpp"
-#include "experiments/map_topology.hpp"
+#include "mrmp/analysis/topology.hpp"
+#include "mrmp/envs/map_generator.hpp"
+#include "mrmp/envs/movingai.hpp"
+#include "mrmp/experiments/map_topology.hpp"
 #include "mrmp/error.hpp"
-#include "roadmaps/hybrid_grid_roadmap.hpp"
+#include "mrmp/roadmaps/hybrid_grid_roadmap.hpp"
 
 namespace fs = std::filesystem;
 

@@ -16,9 +16,9 @@
 
 #include "cli/commands.hpp"
 #include "cli/number_checks.hpp"
-#include "experiments/series_schedule.hpp"
-#include "experiments/sweep_config.hpp"
-#include "experiments/sweep_runner.hpp"
+#include "mrmp/experiments/series_schedule.hpp"
+#include "mrmp/experiments/sweep_config.hpp"
+#include "mrmp/experiments/sweep_runner.hpp"
 #include "mrmp/error.hpp"
 
 namespace mrmp::cli {

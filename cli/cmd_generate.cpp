@@ -12,9 +12,9 @@
 
 #include "cli/commands.hpp"
 #include "cli/number_checks.hpp"
-#include "envs/map_generator.hpp"
-#include "envs/movingai.hpp"
-#include "envs/problem_generator.hpp"
+#include "mrmp/envs/map_generator.hpp"
+#include "mrmp/envs/movingai.hpp"
+#include "mrmp/envs/problem_generator.hpp"
 #include "mrmp/error.hpp"
 
 namespace mrmp::cli {

@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "cli/commands.hpp"
-#include "experiments/csv_table.hpp"
-#include "experiments/results_merge.hpp"
+#include "mrmp/experiments/csv_table.hpp"
+#include "mrmp/experiments/results_merge.hpp"
 
 namespace mrmp::cli {
 namespace {

@@ -17,12 +17,12 @@
 #include "cli/grid_options.hpp"
 #include "cli/number_checks.hpp"
 #include "cli/process_info.hpp"
-#include "envs/movingai.hpp"
-#include "envs/robot_body.hpp"
-#include "envs/workspace.hpp"
+#include "mrmp/envs/movingai.hpp"
+#include "mrmp/envs/robot_body.hpp"
+#include "mrmp/envs/workspace.hpp"
 #include "mrmp/error.hpp"
-#include "roadmaps/hybrid_grid_roadmap.hpp"
-#include "roadmaps/roadmap_io.hpp"
+#include "mrmp/roadmaps/hybrid_grid_roadmap.hpp"
+#include "mrmp/roadmaps/roadmap_io.hpp"
 
 namespace mrmp::cli {
 namespace {

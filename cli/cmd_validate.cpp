@@ -5,7 +5,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/problem_options.hpp"
-#include "envs/plan_formats.hpp"
+#include "mrmp/envs/plan_formats.hpp"
 #include "mrmp/error.hpp"
 #include "mrmp/validate.hpp"
 

@@ -6,8 +6,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include "envs/problem.hpp"
-#include "roadmaps/build_budget.hpp"
+#include "mrmp/envs/problem.hpp"
+#include "mrmp/roadmaps/build_budget.hpp"
 
 namespace mrmp::cli {
 

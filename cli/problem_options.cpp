@@ -2,7 +2,7 @@
 
 #include <utility>
 
-#include "envs/problem_file.hpp"
+#include "mrmp/envs/problem_file.hpp"
 #include "mrmp/error.hpp"
 
 namespace mrmp::cli {

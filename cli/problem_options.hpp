@@ -8,7 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/grid_options.hpp"
-#include "envs/problem.hpp"
+#include "mrmp/envs/problem.hpp"
 
 namespace mrmp::cli {
 

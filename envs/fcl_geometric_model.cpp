@@ -1,8 +1,8 @@
-#include "envs/fcl_geometric_model.hpp"
+#include "mrmp/envs/fcl_geometric_model.hpp"
 
 #include <stdexcept>
 
-#include "geometry/swept.hpp"
+#include "mrmp/geometry/swept.hpp"
 
 namespace mrmp {
 

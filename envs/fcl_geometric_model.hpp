@@ -5,8 +5,8 @@
 #include <memory>
 #include <vector>
 
-#include "envs/robot_body.hpp"
-#include "envs/workspace.hpp"
+#include "mrmp/envs/robot_body.hpp"
+#include "mrmp/envs/workspace.hpp"
 #include "mrmp/geometric_model.hpp"
 
 namespace mrmp {

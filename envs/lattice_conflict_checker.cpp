@@ -1,10 +1,10 @@
-#include "envs/lattice_conflict_checker.hpp"
+#include "mrmp/envs/lattice_conflict_checker.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 
-#include "geometry/swept.hpp"
+#include "mrmp/geometry/swept.hpp"
 #include "mrmp/error.hpp"
 
 namespace mrmp {

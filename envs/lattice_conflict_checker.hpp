@@ -5,7 +5,7 @@
 #include <memory>
 #include <vector>
 
-#include "envs/robot_body.hpp"
+#include "mrmp/envs/robot_body.hpp"
 #include "mrmp/conflict_checker.hpp"
 #include "mrmp/geometric_model.hpp"
 #include "mrmp/instance.hpp"

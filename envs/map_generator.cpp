@@ -1,4 +1,4 @@
-#include "envs/map_generator.hpp"
+#include "mrmp/envs/map_generator.hpp"
 
 #include <algorithm>
 #include <cmath>

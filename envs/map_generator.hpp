@@ -10,7 +10,7 @@
 #include <cstdint>
 #include <string>
 
-#include "envs/movingai.hpp"
+#include "mrmp/envs/movingai.hpp"
 #include "mrmp/grid_map.hpp"
 
 namespace mrmp {

@@ -1,4 +1,4 @@
-#include "envs/mesh_workspace.hpp"
+#include "mrmp/envs/mesh_workspace.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "geometry/mesh_loader.hpp"
+#include "mrmp/geometry/mesh_loader.hpp"
 #include "mrmp/error.hpp"
 
 namespace mrmp {

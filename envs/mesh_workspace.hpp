@@ -8,7 +8,7 @@
 
 #include <Eigen/Geometry>
 
-#include "envs/workspace.hpp"
+#include "mrmp/envs/workspace.hpp"
 
 namespace mrmp {
 

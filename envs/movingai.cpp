@@ -1,4 +1,4 @@
-#include "envs/movingai.hpp"
+#include "mrmp/envs/movingai.hpp"
 
 #include <algorithm>
 #include <charconv>

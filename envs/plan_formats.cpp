@@ -1,4 +1,4 @@
-#include "envs/plan_formats.hpp"
+#include "mrmp/envs/plan_formats.hpp"
 
 #include <cctype>
 #include <filesystem>
@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "envs/plan_io.hpp"
+#include "mrmp/envs/plan_io.hpp"
 #include "mrmp/error.hpp"
 
 namespace mrmp {

@@ -1,4 +1,4 @@
-#include "envs/plan_io.hpp"
+#include "mrmp/envs/plan_io.hpp"
 
 #include <cstdint>
 #include <fstream>

@@ -1,12 +1,12 @@
-#include "envs/problem.hpp"
+#include "mrmp/envs/problem.hpp"
 
 #include <chrono>
 
-#include "envs/fcl_geometric_model.hpp"
-#include "envs/lattice_conflict_checker.hpp"
-#include "envs/problem_build_detail.hpp"
-#include "envs/problem_file.hpp"
-#include "envs/roadmap_conflict_checker.hpp"
+#include "mrmp/envs/fcl_geometric_model.hpp"
+#include "mrmp/envs/lattice_conflict_checker.hpp"
+#include "mrmp/envs/problem_build_detail.hpp"
+#include "mrmp/envs/problem_file.hpp"
+#include "mrmp/envs/roadmap_conflict_checker.hpp"
 #include "mrmp/error.hpp"
 
 namespace mrmp {

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "envs/problem.hpp"
+#include "mrmp/envs/problem.hpp"
 
 namespace mrmp::detail {
 

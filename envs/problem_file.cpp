@@ -1,4 +1,4 @@
-#include "envs/problem_file.hpp"
+#include "mrmp/envs/problem_file.hpp"
 
 #include <yaml-cpp/yaml.h>
 

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "envs/problem_spec.hpp"
+#include "mrmp/envs/problem_spec.hpp"
 
 namespace mrmp {
 

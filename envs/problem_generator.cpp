@@ -1,4 +1,4 @@
-#include "envs/problem_generator.hpp"
+#include "mrmp/envs/problem_generator.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -13,12 +13,12 @@
 #include <sstream>
 #include <unordered_map>
 
-#include "envs/movingai.hpp"
-#include "envs/robot_body.hpp"
-#include "envs/workspace.hpp"
-#include "geometry/swept.hpp"
+#include "mrmp/envs/movingai.hpp"
+#include "mrmp/envs/robot_body.hpp"
+#include "mrmp/envs/workspace.hpp"
+#include "mrmp/geometry/swept.hpp"
 #include "mrmp/error.hpp"
-#include "robots/urdf_robot.hpp"
+#include "mrmp/robots/urdf_robot.hpp"
 
 namespace mrmp {
 namespace {

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "envs/mesh_workspace.hpp"
+#include "mrmp/envs/mesh_workspace.hpp"
 #include "mrmp/geometric_model.hpp"
 
 namespace mrmp {

@@ -7,14 +7,14 @@
 #include <map>
 #include <set>
 
-#include "envs/movingai.hpp"
-#include "envs/problem.hpp"
-#include "envs/problem_build_detail.hpp"
-#include "geometry/swept.hpp"
+#include "mrmp/envs/movingai.hpp"
+#include "mrmp/envs/problem.hpp"
+#include "mrmp/envs/problem_build_detail.hpp"
+#include "mrmp/geometry/swept.hpp"
 #include "mrmp/error.hpp"
-#include "roadmaps/ompl_lattice_roadmap.hpp"
-#include "roadmaps/prm_roadmap.hpp"
-#include "robots/urdf_robot.hpp"
+#include "mrmp/roadmaps/ompl_lattice_roadmap.hpp"
+#include "mrmp/roadmaps/prm_roadmap.hpp"
+#include "mrmp/robots/urdf_robot.hpp"
 
 namespace mrmp {
 namespace detail {

@@ -1,4 +1,4 @@
-#include "envs/problem_spec.hpp"
+#include "mrmp/envs/problem_spec.hpp"
 
 namespace mrmp {
 

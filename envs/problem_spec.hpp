@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "envs/mesh_workspace.hpp"
-#include "envs/robot_body.hpp"
+#include "mrmp/envs/mesh_workspace.hpp"
+#include "mrmp/envs/robot_body.hpp"
 #include "mrmp/geometric_model.hpp"
 #include "mrmp/grid_map.hpp"
 

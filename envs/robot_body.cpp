@@ -1,4 +1,4 @@
-#include "envs/robot_body.hpp"
+#include "mrmp/envs/robot_body.hpp"
 
 namespace mrmp {
 

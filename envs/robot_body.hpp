@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "geometry/pose2.hpp"
-#include "geometry/rigid_body.hpp"
-#include "geometry/shape.hpp"
+#include "mrmp/geometry/pose2.hpp"
+#include "mrmp/geometry/rigid_body.hpp"
+#include "mrmp/geometry/shape.hpp"
 #include "mrmp/roadmap.hpp"
 
 namespace mrmp {

@@ -1,4 +1,4 @@
-#include "envs/workspace.hpp"
+#include "mrmp/envs/workspace.hpp"
 
 namespace mrmp {
 namespace {

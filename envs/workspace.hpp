@@ -4,7 +4,7 @@
 
 #include <memory>
 
-#include "geometry/obstacle_set.hpp"
+#include "mrmp/geometry/obstacle_set.hpp"
 #include "mrmp/grid_map.hpp"
 
 namespace mrmp {

@@ -10,12 +10,12 @@
 #include <iostream>
 #include <numeric>
 
-#include "envs/map_generator.hpp"
-#include "envs/problem.hpp"
+#include "mrmp/envs/map_generator.hpp"
+#include "mrmp/envs/problem.hpp"
 #include "mrmp/validate.hpp"
-#include "solvers/reservation.hpp"
-#include "solvers/solver.hpp"
-#include "solvers/space_time_astar.hpp"
+#include "mrmp/solvers/reservation.hpp"
+#include "mrmp/solvers/solver.hpp"
+#include "mrmp/solvers/space_time_astar.hpp"
 
 namespace {
 

@@ -10,10 +10,10 @@
 #include <iomanip>
 #include <iostream>
 
-#include "envs/problem.hpp"
+#include "mrmp/envs/problem.hpp"
 #include "mrmp/error.hpp"
 #include "mrmp/validate.hpp"
-#include "solvers/solver_registry.hpp"
+#include "mrmp/solvers/solver_registry.hpp"
 
 int main(int argc, char** argv) {
   const std::string file = argc > 1 ? argv[1] : MRMP_EXAMPLES_DIR "/problems/warehouse.yaml";

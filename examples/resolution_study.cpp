@@ -8,11 +8,11 @@
 #include <iomanip>
 #include <iostream>
 
-#include "envs/map_generator.hpp"
-#include "envs/problem.hpp"
+#include "mrmp/envs/map_generator.hpp"
+#include "mrmp/envs/problem.hpp"
 #include "mrmp/error.hpp"
 #include "mrmp/validate.hpp"
-#include "solvers/solver_registry.hpp"
+#include "mrmp/solvers/solver_registry.hpp"
 
 int main(int argc, char** argv) {
   try {

@@ -1,4 +1,4 @@
-#include "experiments/csv_table.hpp"
+#include "mrmp/experiments/csv_table.hpp"
 
 #include <filesystem>
 #include <fstream>

@@ -1,12 +1,12 @@
-#include "experiments/instance_runner.hpp"
+#include "mrmp/experiments/instance_runner.hpp"
 
 #include <csignal>
 #include <cstring>
 
-#include "experiments/csv_table.hpp"
+#include "mrmp/experiments/csv_table.hpp"
 #include "mrmp/error.hpp"
 #include "mrmp/validate.hpp"
-#include "solvers/solver_registry.hpp"
+#include "mrmp/solvers/solver_registry.hpp"
 
 namespace mrmp {
 

@@ -6,11 +6,11 @@
 #include <memory>
 #include <string>
 
-#include "envs/problem.hpp"
-#include "experiments/child_process.hpp"
-#include "experiments/result_row.hpp"
-#include "experiments/series_schedule.hpp"
-#include "solvers/distance_table.hpp"
+#include "mrmp/envs/problem.hpp"
+#include "mrmp/experiments/child_process.hpp"
+#include "mrmp/experiments/result_row.hpp"
+#include "mrmp/experiments/series_schedule.hpp"
+#include "mrmp/solvers/distance_table.hpp"
 
 namespace mrmp {
 

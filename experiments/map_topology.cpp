@@ -1,4 +1,4 @@
-#include "experiments/map_topology.hpp"
+#include "mrmp/experiments/map_topology.hpp"
 
 #include <utility>
 

@@ -1,4 +1,4 @@
-#include "experiments/provenance.hpp"
+#include "mrmp/experiments/provenance.hpp"
 
 #include <unistd.h>
 

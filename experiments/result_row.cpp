@@ -1,4 +1,4 @@
-#include "experiments/result_row.hpp"
+#include "mrmp/experiments/result_row.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -8,7 +8,7 @@
 #include <system_error>
 #include <type_traits>
 
-#include "experiments/series_schedule.hpp"
+#include "mrmp/experiments/series_schedule.hpp"
 #include "mrmp/error.hpp"
 
 namespace mrmp {

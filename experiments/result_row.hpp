@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "experiments/csv_table.hpp"
+#include "mrmp/experiments/csv_table.hpp"
 
 namespace mrmp {
 

@@ -1,4 +1,4 @@
-#include "experiments/results_file.hpp"
+#include "mrmp/experiments/results_file.hpp"
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -8,7 +8,7 @@
 #include <cerrno>
 #include <cstring>
 
-#include "experiments/csv_table.hpp"
+#include "mrmp/experiments/csv_table.hpp"
 #include "mrmp/error.hpp"
 
 namespace mrmp {

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "experiments/result_row.hpp"
+#include "mrmp/experiments/result_row.hpp"
 
 namespace mrmp {
 

@@ -1,10 +1,10 @@
-#include "experiments/results_merge.hpp"
+#include "mrmp/experiments/results_merge.hpp"
 
 #include <algorithm>
 #include <cstdlib>
 #include <set>
 
-#include "experiments/result_row.hpp"
+#include "mrmp/experiments/result_row.hpp"
 #include "mrmp/error.hpp"
 
 namespace mrmp {

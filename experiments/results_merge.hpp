@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "experiments/csv_table.hpp"
+#include "mrmp/experiments/csv_table.hpp"
 
 namespace mrmp {
 

@@ -1,10 +1,10 @@
-#include "experiments/series_schedule.hpp"
+#include "mrmp/experiments/series_schedule.hpp"
 
 #include <algorithm>
 #include <filesystem>
 
 #include "mrmp/error.hpp"
-#include "solvers/solver_registry.hpp"
+#include "mrmp/solvers/solver_registry.hpp"
 
 namespace mrmp {
 

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "experiments/sweep_config.hpp"
+#include "mrmp/experiments/sweep_config.hpp"
 
 namespace mrmp {
 

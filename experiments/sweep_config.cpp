@@ -1,4 +1,4 @@
-#include "experiments/sweep_config.hpp"
+#include "mrmp/experiments/sweep_config.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -12,9 +12,9 @@
 #include <limits>
 #include <map>
 
-#include "envs/movingai.hpp"
+#include "mrmp/envs/movingai.hpp"
 #include "mrmp/error.hpp"
-#include "solvers/solver_registry.hpp"
+#include "mrmp/solvers/solver_registry.hpp"
 
 namespace mrmp {
 namespace {

@@ -1,4 +1,4 @@
-#include "experiments/sweep_runner.hpp"
+#include "mrmp/experiments/sweep_runner.hpp"
 
 #include <poll.h>
 
@@ -13,11 +13,11 @@
 #include <memory>
 #include <new>
 
-#include "envs/movingai.hpp"
-#include "experiments/child_process.hpp"
-#include "experiments/csv_table.hpp"
-#include "experiments/instance_runner.hpp"
-#include "experiments/results_file.hpp"
+#include "mrmp/envs/movingai.hpp"
+#include "mrmp/experiments/child_process.hpp"
+#include "mrmp/experiments/csv_table.hpp"
+#include "mrmp/experiments/instance_runner.hpp"
+#include "mrmp/experiments/results_file.hpp"
 #include "mrmp/error.hpp"
 
 namespace mrmp {

@@ -7,9 +7,9 @@
 #include <functional>
 #include <string>
 
-#include "experiments/provenance.hpp"
-#include "experiments/series_schedule.hpp"
-#include "experiments/sweep_config.hpp"
+#include "mrmp/experiments/provenance.hpp"
+#include "mrmp/experiments/series_schedule.hpp"
+#include "mrmp/experiments/sweep_config.hpp"
 
 namespace mrmp {
 

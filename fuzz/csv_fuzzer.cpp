@@ -9,11 +9,11 @@
 #include <set>
 #include <string>
 
-#include "experiments/csv_table.hpp"
-#include "experiments/report.hpp"
-#include "experiments/report_data.hpp"
-#include "experiments/result_row.hpp"
-#include "experiments/results_file.hpp"
+#include "mrmp/experiments/csv_table.hpp"
+#include "mrmp/experiments/report.hpp"
+#include "mrmp/experiments/report_data.hpp"
+#include "mrmp/experiments/result_row.hpp"
+#include "mrmp/experiments/results_file.hpp"
 #include "fuzz_support.hpp"
 
 namespace {

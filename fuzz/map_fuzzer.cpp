@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "envs/movingai.hpp"
+#include "mrmp/envs/movingai.hpp"
 #include "fuzz_support.hpp"
 
 namespace {

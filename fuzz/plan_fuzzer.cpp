@@ -8,8 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "envs/plan_io.hpp"
-#include "envs/problem.hpp"
+#include "mrmp/envs/plan_io.hpp"
+#include "mrmp/envs/problem.hpp"
 #include "fuzz_support.hpp"
 #include "mrmp/validate.hpp"
 

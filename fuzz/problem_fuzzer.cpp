@@ -11,7 +11,7 @@
 #include <cstdint>
 #include <string>
 
-#include "envs/problem.hpp"
+#include "mrmp/envs/problem.hpp"
 #include "fuzz_support.hpp"
 
 namespace {

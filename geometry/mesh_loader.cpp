@@ -1,4 +1,4 @@
-#include "geometry/mesh_loader.hpp"
+#include "mrmp/geometry/mesh_loader.hpp"
 
 #include <algorithm>
 #include <array>

@@ -5,7 +5,7 @@
 #include <memory>
 #include <string>
 
-#include "geometry/shape.hpp"
+#include "mrmp/geometry/shape.hpp"
 
 namespace mrmp {
 

@@ -1,4 +1,4 @@
-#include "geometry/obstacle_set.hpp"
+#include "mrmp/geometry/obstacle_set.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "geometry/detail/fcl_data.hpp"
+#include "mrmp/geometry/detail/fcl_data.hpp"
 
 namespace mrmp {
 namespace detail {

@@ -5,9 +5,9 @@
 #include <cstddef>
 #include <memory>
 
-#include "geometry/pose2.hpp"
-#include "geometry/rigid_body.hpp"
-#include "geometry/shape.hpp"
+#include "mrmp/geometry/pose2.hpp"
+#include "mrmp/geometry/rigid_body.hpp"
+#include "mrmp/geometry/shape.hpp"
 
 namespace mrmp {
 

@@ -1,11 +1,11 @@
-#include "geometry/rigid_body.hpp"
+#include "mrmp/geometry/rigid_body.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
-#include "geometry/detail/fcl_data.hpp"
+#include "mrmp/geometry/detail/fcl_data.hpp"
 
 namespace mrmp {
 namespace detail {

@@ -5,8 +5,8 @@
 #include <memory>
 #include <vector>
 
-#include "geometry/pose2.hpp"
-#include "geometry/shape.hpp"
+#include "mrmp/geometry/pose2.hpp"
+#include "mrmp/geometry/shape.hpp"
 
 namespace mrmp {
 

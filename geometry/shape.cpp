@@ -1,4 +1,4 @@
-#include "geometry/shape.hpp"
+#include "mrmp/geometry/shape.hpp"
 
 #include <algorithm>
 #include <cmath>

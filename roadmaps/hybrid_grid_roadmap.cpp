@@ -1,4 +1,4 @@
-#include "roadmaps/hybrid_grid_roadmap.hpp"
+#include "mrmp/roadmaps/hybrid_grid_roadmap.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -10,7 +10,7 @@
 #include "mrmp/grid_map.hpp"
 #include "mrmp/roadmap.hpp"
 #include "mrmp/termination.hpp"
-#include "roadmaps/build_budget.hpp"
+#include "mrmp/roadmaps/build_budget.hpp"
 
 namespace mrmp {
 

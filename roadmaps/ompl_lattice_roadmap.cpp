@@ -1,5 +1,5 @@
-#include "roadmaps/ompl_lattice_roadmap.hpp"
-#include "roadmaps/detail/quiet_ompl.hpp"
+#include "mrmp/roadmaps/ompl_lattice_roadmap.hpp"
+#include "mrmp/roadmaps/detail/quiet_ompl.hpp"
 
 #include <cmath>
 #include <cstdint>

@@ -1,5 +1,5 @@
-#include "roadmaps/prm_roadmap.hpp"
-#include "roadmaps/detail/quiet_ompl.hpp"
+#include "mrmp/roadmaps/prm_roadmap.hpp"
+#include "mrmp/roadmaps/detail/quiet_ompl.hpp"
 
 #include <algorithm>
 #include <chrono>

@@ -27,8 +27,8 @@
 
 #include "mrmp/roadmap.hpp"
 #include "mrmp/termination.hpp"
-#include "roadmaps/build_budget.hpp"
-#include "roadmaps/roadmap_builder_types.hpp"
+#include "mrmp/roadmaps/build_budget.hpp"
+#include "mrmp/roadmaps/roadmap_builder_types.hpp"
 
 namespace mrmp {
 

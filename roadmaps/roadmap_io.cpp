@@ -1,4 +1,4 @@
-#include "roadmaps/roadmap_io.hpp"
+#include "mrmp/roadmaps/roadmap_io.hpp"
 
 #include <algorithm>
 #include <charconv>

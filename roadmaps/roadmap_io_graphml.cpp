@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "mrmp/error.hpp"
-#include "roadmaps/roadmap_io.hpp"
+#include "mrmp/roadmaps/roadmap_io.hpp"
 
 namespace mrmp {
 namespace {

@@ -1,4 +1,4 @@
-#include "robots/urdf_robot.hpp"
+#include "mrmp/robots/urdf_robot.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -22,7 +22,7 @@
 #include <urdf_model/model.h>
 #include <urdf_parser/urdf_parser.h>
 
-#include "geometry/mesh_loader.hpp"
+#include "mrmp/geometry/mesh_loader.hpp"
 #include "mrmp/error.hpp"
 
 namespace mrmp {

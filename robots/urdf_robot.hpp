@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "geometry/shape.hpp"
+#include "mrmp/geometry/shape.hpp"
 
 namespace mrmp {
 

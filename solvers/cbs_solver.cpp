@@ -1,12 +1,12 @@
-#include "solvers/cbs_solver.hpp"
+#include "mrmp/solvers/cbs_solver.hpp"
 
 #include <algorithm>
 #include <numeric>
 #include <queue>
 
 #include "mrmp/constraint.hpp"
-#include "solvers/solver_common.hpp"
-#include "solvers/team_view.hpp"
+#include "mrmp/solvers/solver_common.hpp"
+#include "mrmp/solvers/team_view.hpp"
 
 namespace mrmp {
 

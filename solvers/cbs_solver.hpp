@@ -30,8 +30,8 @@
 /// "ll_max_expansions" (the tree was not searched completely); `timeout`, `node_limit`,
 /// `interrupted` from the Termination.
 
-#include "solvers/solver.hpp"
-#include "solvers/space_time_astar.hpp"
+#include "mrmp/solvers/solver.hpp"
+#include "mrmp/solvers/space_time_astar.hpp"
 
 namespace mrmp {
 

@@ -17,8 +17,8 @@
 /// `exhausted` when every priority order the tree can reach fails (a solution may still exist:
 /// incomplete); `timeout`, `node_limit`, `interrupted` from the Termination.
 
-#include "solvers/solver.hpp"
-#include "solvers/space_time_astar.hpp"
+#include "mrmp/solvers/solver.hpp"
+#include "mrmp/solvers/space_time_astar.hpp"
 
 namespace mrmp {
 

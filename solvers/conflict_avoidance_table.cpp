@@ -1,4 +1,4 @@
-#include "solvers/conflict_avoidance_table.hpp"
+#include "mrmp/solvers/conflict_avoidance_table.hpp"
 
 #include <algorithm>
 

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "mrmp/path.hpp"
-#include "solvers/reservation.hpp"
+#include "mrmp/solvers/reservation.hpp"
 
 namespace mrmp {
 

@@ -1,4 +1,4 @@
-#include "solvers/constraint_table.hpp"
+#include "mrmp/solvers/constraint_table.hpp"
 
 #include <algorithm>
 #include <stdexcept>

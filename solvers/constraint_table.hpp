@@ -7,7 +7,7 @@
 #include "mrmp/constraint.hpp"
 #include "mrmp/ids.hpp"
 #include "mrmp/roadmap.hpp"
-#include "solvers/detail/flat_hash.hpp"
+#include "mrmp/solvers/detail/flat_hash.hpp"
 
 namespace mrmp {
 

@@ -1,4 +1,4 @@
-#include "solvers/distance_table.hpp"
+#include "mrmp/solvers/distance_table.hpp"
 
 #include <functional>
 #include <queue>

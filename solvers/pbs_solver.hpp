@@ -12,8 +12,8 @@
 /// `exhausted` when the depth-first search has backtracked out of every branch (a solution may
 /// still exist: incomplete); `timeout`, `node_limit`, `interrupted` from the Termination.
 
-#include "solvers/solver.hpp"
-#include "solvers/space_time_astar.hpp"
+#include "mrmp/solvers/solver.hpp"
+#include "mrmp/solvers/space_time_astar.hpp"
 
 namespace mrmp {
 

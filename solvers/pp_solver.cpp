@@ -1,10 +1,10 @@
-#include "solvers/pp_solver.hpp"
+#include "mrmp/solvers/pp_solver.hpp"
 
 #include <numeric>
 #include <random>
 
-#include "solvers/reservation.hpp"
-#include "solvers/solver_common.hpp"
+#include "mrmp/solvers/reservation.hpp"
+#include "mrmp/solvers/solver_common.hpp"
 
 namespace mrmp {
 

@@ -1,11 +1,11 @@
-#include "solvers/priority_search.hpp"
+#include "mrmp/solvers/priority_search.hpp"
 
 #include <algorithm>
 #include <queue>
 
-#include "solvers/reservation.hpp"
-#include "solvers/solver_common.hpp"
-#include "solvers/team_view.hpp"
+#include "mrmp/solvers/reservation.hpp"
+#include "mrmp/solvers/solver_common.hpp"
+#include "mrmp/solvers/team_view.hpp"
 
 namespace mrmp::detail {
 namespace {

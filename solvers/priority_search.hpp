@@ -2,8 +2,8 @@
 /// \file
 /// Search over priority orderings, shared by CBSw/P (best-first) and PBS (depth-first).
 
-#include "solvers/solver.hpp"
-#include "solvers/space_time_astar.hpp"
+#include "mrmp/solvers/solver.hpp"
+#include "mrmp/solvers/space_time_astar.hpp"
 
 namespace mrmp::detail {
 

@@ -1,9 +1,9 @@
 // CBSw/P and PBS: the two explorations of the shared priority search.
 
-#include "solvers/cbswp_solver.hpp"
-#include "solvers/pbs_solver.hpp"
-#include "solvers/priority_search.hpp"
-#include "solvers/solver_common.hpp"
+#include "mrmp/solvers/cbswp_solver.hpp"
+#include "mrmp/solvers/pbs_solver.hpp"
+#include "mrmp/solvers/priority_search.hpp"
+#include "mrmp/solvers/solver_common.hpp"
 
 namespace mrmp {
 namespace {

@@ -1,4 +1,4 @@
-#include "solvers/reservation.hpp"
+#include "mrmp/solvers/reservation.hpp"
 
 namespace mrmp {
 namespace {

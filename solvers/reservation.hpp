@@ -6,7 +6,7 @@
 
 #include "mrmp/conflict_checker.hpp"
 #include "mrmp/path.hpp"
-#include "solvers/constraint_table.hpp"
+#include "mrmp/solvers/constraint_table.hpp"
 
 namespace mrmp {
 

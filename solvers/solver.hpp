@@ -10,7 +10,7 @@
 #include "mrmp/params.hpp"
 #include "mrmp/solve_result.hpp"
 #include "mrmp/termination.hpp"
-#include "solvers/distance_table.hpp"
+#include "mrmp/solvers/distance_table.hpp"
 
 namespace mrmp {
 

@@ -1,4 +1,4 @@
-#include "solvers/solver_common.hpp"
+#include "mrmp/solvers/solver_common.hpp"
 
 #include <algorithm>
 

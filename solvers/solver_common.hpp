@@ -11,8 +11,8 @@
 #include "mrmp/params.hpp"
 #include "mrmp/solve_result.hpp"
 #include "mrmp/termination.hpp"
-#include "solvers/solver.hpp"
-#include "solvers/space_time_astar.hpp"
+#include "mrmp/solvers/solver.hpp"
+#include "mrmp/solvers/space_time_astar.hpp"
 
 namespace mrmp {
 

@@ -1,10 +1,10 @@
-#include "solvers/solver_registry.hpp"
+#include "mrmp/solvers/solver_registry.hpp"
 
 #include "mrmp/error.hpp"
-#include "solvers/cbs_solver.hpp"
-#include "solvers/cbswp_solver.hpp"
-#include "solvers/pbs_solver.hpp"
-#include "solvers/pp_solver.hpp"
+#include "mrmp/solvers/cbs_solver.hpp"
+#include "mrmp/solvers/cbswp_solver.hpp"
+#include "mrmp/solvers/pbs_solver.hpp"
+#include "mrmp/solvers/pp_solver.hpp"
 
 namespace mrmp {
 namespace {

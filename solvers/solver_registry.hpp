@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "mrmp/params.hpp"
-#include "solvers/solver.hpp"
+#include "mrmp/solvers/solver.hpp"
 
 namespace mrmp {
 

@@ -8,10 +8,10 @@
 #include "mrmp/path.hpp"
 #include "mrmp/roadmap.hpp"
 #include "mrmp/termination.hpp"
-#include "solvers/conflict_avoidance_table.hpp"
-#include "solvers/constraint_table.hpp"
-#include "solvers/detail/flat_hash.hpp"
-#include "solvers/distance_table.hpp"
+#include "mrmp/solvers/conflict_avoidance_table.hpp"
+#include "mrmp/solvers/constraint_table.hpp"
+#include "mrmp/solvers/detail/flat_hash.hpp"
+#include "mrmp/solvers/distance_table.hpp"
 
 namespace mrmp {
 

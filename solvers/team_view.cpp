@@ -1,4 +1,4 @@
-#include "solvers/team_view.hpp"
+#include "mrmp/solvers/team_view.hpp"
 
 #include <algorithm>
 

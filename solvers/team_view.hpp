@@ -7,8 +7,8 @@
 
 #include "mrmp/conflict_checker.hpp"
 #include "mrmp/instance.hpp"
-#include "solvers/conflict_avoidance_table.hpp"
-#include "solvers/reservation.hpp"
+#include "mrmp/solvers/conflict_avoidance_table.hpp"
+#include "mrmp/solvers/reservation.hpp"
 
 namespace mrmp {
 

@@ -22,3 +22,12 @@ foreach(dir mrmp geometry robots envs roadmaps solvers analysis experiments cli 
     add_subdirectory(${dir})
   endif()
 endforeach()
+
+add_subdirectory(layering)
+
+# Install into a temporary prefix and build an out-of-tree project against it (tests/install).
+add_test(NAME install.find_package_consumer
+         COMMAND ${CMAKE_COMMAND} -DBINARY_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_install_test.cmake)
+set_tests_properties(install.find_package_consumer PROPERTIES RESOURCE_LOCK build_tree TIMEOUT 600)

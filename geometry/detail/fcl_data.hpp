@@ -6,7 +6,7 @@
 
 #include <fcl/fcl.h>
 
-#include "geometry/shape.hpp"
+#include "mrmp/geometry/shape.hpp"
 
 namespace mrmp::detail {
 

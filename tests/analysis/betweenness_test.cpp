@@ -1,4 +1,4 @@
-#include "analysis/betweenness.hpp"
+#include "mrmp/analysis/betweenness.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,9 +13,9 @@
 #include <utility>
 #include <vector>
 
-#include "envs/map_generator.hpp"
-#include "envs/movingai.hpp"
-#include "roadmaps/hybrid_grid_roadmap.hpp"
+#include "mrmp/envs/map_generator.hpp"
+#include "mrmp/envs/movingai.hpp"
+#include "mrmp/roadmaps/hybrid_grid_roadmap.hpp"
 #include "test_support.hpp"
 
 namespace mrmp {

@@ -12,7 +12,7 @@
 #include <string>
 
 #include "cli_fixture.hpp"
-#include "envs/movingai.hpp"
+#include "mrmp/envs/movingai.hpp"
 
 namespace mrmp {
 namespace {

@@ -18,13 +18,13 @@
 #include <typeinfo>
 #include <vector>
 
-#include "envs/movingai.hpp"
-#include "envs/plan_io.hpp"
-#include "envs/problem.hpp"
-#include "envs/problem_file.hpp"
-#include "experiments/report_data.hpp"
+#include "mrmp/envs/movingai.hpp"
+#include "mrmp/envs/plan_io.hpp"
+#include "mrmp/envs/problem.hpp"
+#include "mrmp/envs/problem_file.hpp"
+#include "mrmp/experiments/report_data.hpp"
 #include "mrmp/error.hpp"
-#include "robots/urdf_robot.hpp"
+#include "mrmp/robots/urdf_robot.hpp"
 #include "test_support.hpp"
 
 namespace mrmp {

@@ -1,14 +1,14 @@
-#include "envs/lattice_conflict_checker.hpp"
+#include "mrmp/envs/lattice_conflict_checker.hpp"
 
 #include <gtest/gtest.h>
 
 #include <random>
 
-#include "envs/fcl_geometric_model.hpp"
-#include "envs/workspace.hpp"
+#include "mrmp/envs/fcl_geometric_model.hpp"
+#include "mrmp/envs/workspace.hpp"
 #include "mrmp/error.hpp"
 #include "mrmp/validate.hpp"
-#include "roadmaps/hybrid_grid_roadmap.hpp"
+#include "mrmp/roadmaps/hybrid_grid_roadmap.hpp"
 
 namespace mrmp {
 namespace {

@@ -1,4 +1,4 @@
-#include "envs/map_generator.hpp"
+#include "mrmp/envs/map_generator.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -13,7 +13,7 @@
 #include <utility>
 #include <vector>
 
-#include "envs/movingai.hpp"
+#include "mrmp/envs/movingai.hpp"
 #include "mrmp/error.hpp"
 #include "test_support.hpp"
 

@@ -1,4 +1,4 @@
-#include "envs/mesh_workspace.hpp"
+#include "mrmp/envs/mesh_workspace.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "envs/robot_body.hpp"
+#include "mrmp/envs/robot_body.hpp"
 #include "mrmp/error.hpp"
 
 namespace {

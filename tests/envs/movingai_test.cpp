@@ -1,4 +1,4 @@
-#include "envs/movingai.hpp"
+#include "mrmp/envs/movingai.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>

@@ -1,4 +1,4 @@
-#include "envs/plan_formats.hpp"
+#include "mrmp/envs/plan_formats.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "envs/problem.hpp"
+#include "mrmp/envs/problem.hpp"
 #include "mrmp/error.hpp"
 #include "mrmp/validate.hpp"
-#include "solvers/solver_registry.hpp"
+#include "mrmp/solvers/solver_registry.hpp"
 #include "test_support.hpp"
 
 namespace mrmp {

@@ -1,16 +1,16 @@
-#include "envs/problem_file.hpp"
+#include "mrmp/envs/problem_file.hpp"
 
 #include <gtest/gtest.h>
 
 #include <fstream>
 
-#include "envs/movingai.hpp"
-#include "envs/problem.hpp"
+#include "mrmp/envs/movingai.hpp"
+#include "mrmp/envs/problem.hpp"
 #include "mrmp/error.hpp"
 #include "mrmp/validate.hpp"
-#include "roadmaps/hybrid_grid_roadmap.hpp"
-#include "roadmaps/ompl_lattice_roadmap.hpp"
-#include "solvers/solver_registry.hpp"
+#include "mrmp/roadmaps/hybrid_grid_roadmap.hpp"
+#include "mrmp/roadmaps/ompl_lattice_roadmap.hpp"
+#include "mrmp/solvers/solver_registry.hpp"
 #include "test_support.hpp"
 
 namespace mrmp {

@@ -3,7 +3,7 @@
 // the result says (tests/cli/generate_test.cpp loads and solves generated files); a crowded
 // workspace is a quick one-line error; bad parameters are InputErrors.
 
-#include "envs/problem_generator.hpp"
+#include "mrmp/envs/problem_generator.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -15,11 +15,11 @@
 #include <map>
 #include <memory>
 
-#include "envs/mesh_workspace.hpp"
-#include "envs/movingai.hpp"
-#include "envs/robot_body.hpp"
+#include "mrmp/envs/mesh_workspace.hpp"
+#include "mrmp/envs/movingai.hpp"
+#include "mrmp/envs/robot_body.hpp"
 #include "mrmp/error.hpp"
-#include "robots/urdf_robot.hpp"
+#include "mrmp/robots/urdf_robot.hpp"
 
 namespace mrmp {
 namespace {

@@ -16,8 +16,8 @@
 #include <string>
 #include <vector>
 
-#include "envs/map_generator.hpp"
-#include "envs/movingai.hpp"
+#include "mrmp/envs/map_generator.hpp"
+#include "mrmp/envs/movingai.hpp"
 #include "test_support.hpp"
 
 namespace mrmp::testing {

@@ -12,14 +12,14 @@
 #include <vector>
 
 #include "experiment_fixture.hpp"
-#include "experiments/child_process.hpp"
-#include "experiments/csv_table.hpp"
-#include "experiments/report.hpp"
-#include "experiments/report_data.hpp"
-#include "experiments/result_row.hpp"
-#include "experiments/results_file.hpp"
-#include "experiments/results_merge.hpp"
-#include "experiments/svg_plot.hpp"
+#include "mrmp/experiments/child_process.hpp"
+#include "mrmp/experiments/csv_table.hpp"
+#include "mrmp/experiments/report.hpp"
+#include "mrmp/experiments/report_data.hpp"
+#include "mrmp/experiments/result_row.hpp"
+#include "mrmp/experiments/results_file.hpp"
+#include "mrmp/experiments/results_merge.hpp"
+#include "mrmp/experiments/svg_plot.hpp"
 #include "mrmp/error.hpp"
 
 namespace mrmp {

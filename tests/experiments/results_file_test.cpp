@@ -1,12 +1,12 @@
-#include "experiments/results_file.hpp"
+#include "mrmp/experiments/results_file.hpp"
 
 #include <gtest/gtest.h>
 
 #include <string>
 
 #include "experiment_fixture.hpp"
-#include "experiments/csv_table.hpp"
-#include "experiments/results_merge.hpp"
+#include "mrmp/experiments/csv_table.hpp"
+#include "mrmp/experiments/results_merge.hpp"
 #include "mrmp/error.hpp"
 
 namespace mrmp {

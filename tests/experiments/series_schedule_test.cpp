@@ -1,4 +1,4 @@
-#include "experiments/series_schedule.hpp"
+#include "mrmp/experiments/series_schedule.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "experiments/sweep_config.hpp"
+#include "mrmp/experiments/sweep_config.hpp"
 
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 #include <string>
 
 #include "experiment_fixture.hpp"
-#include "experiments/series_schedule.hpp"
+#include "mrmp/experiments/series_schedule.hpp"
 #include "mrmp/error.hpp"
 
 namespace mrmp {

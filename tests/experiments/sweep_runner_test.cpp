@@ -1,7 +1,7 @@
 // The sweep runner end to end through the built CLI: resuming after SIGKILL and SIGINT, shards
 // merged into one run, out-of-memory children; and the child-process outcomes.
 
-#include "experiments/sweep_runner.hpp"
+#include "mrmp/experiments/sweep_runner.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,9 +13,9 @@
 #include <thread>
 
 #include "experiment_fixture.hpp"
-#include "experiments/csv_table.hpp"
-#include "experiments/instance_runner.hpp"
-#include "experiments/result_row.hpp"
+#include "mrmp/experiments/csv_table.hpp"
+#include "mrmp/experiments/instance_runner.hpp"
+#include "mrmp/experiments/result_row.hpp"
 
 namespace mrmp {
 namespace {

@@ -5,11 +5,11 @@
 
 #include <gtest/gtest.h>
 
-#include "geometry/obstacle_set.hpp"
-#include "geometry/pose2.hpp"
-#include "geometry/rigid_body.hpp"
-#include "geometry/shape.hpp"
-#include "geometry/swept.hpp"
+#include "mrmp/geometry/obstacle_set.hpp"
+#include "mrmp/geometry/pose2.hpp"
+#include "mrmp/geometry/rigid_body.hpp"
+#include "mrmp/geometry/shape.hpp"
+#include "mrmp/geometry/swept.hpp"
 
 namespace {
 

@@ -1,4 +1,4 @@
-#include "geometry/mesh_loader.hpp"
+#include "mrmp/geometry/mesh_loader.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -10,8 +10,8 @@
 
 #include <gtest/gtest.h>
 
-#include "geometry/obstacle_set.hpp"
-#include "geometry/rigid_body.hpp"
+#include "mrmp/geometry/obstacle_set.hpp"
+#include "mrmp/geometry/rigid_body.hpp"
 #include "mrmp/error.hpp"
 
 namespace fs = std::filesystem;

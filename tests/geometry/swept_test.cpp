@@ -1,7 +1,7 @@
 // Swept checks against dense sampling: they must never miss a collision that sampling finds,
 // and must not report collisions between motions that stay well apart.
 
-#include "geometry/swept.hpp"
+#include "mrmp/geometry/swept.hpp"
 
 #include <gtest/gtest.h>
 

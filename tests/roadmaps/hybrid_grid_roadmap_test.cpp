@@ -1,4 +1,4 @@
-#include "roadmaps/hybrid_grid_roadmap.hpp"
+#include "mrmp/roadmaps/hybrid_grid_roadmap.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,9 +9,9 @@
 #include <map>
 #include <sstream>
 
-#include "envs/movingai.hpp"
-#include "envs/robot_body.hpp"
-#include "envs/workspace.hpp"
+#include "mrmp/envs/movingai.hpp"
+#include "mrmp/envs/robot_body.hpp"
+#include "mrmp/envs/workspace.hpp"
 #include "mrmp/error.hpp"
 #include "test_support.hpp"
 

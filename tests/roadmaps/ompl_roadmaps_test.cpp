@@ -11,10 +11,10 @@
 
 #include "mrmp/error.hpp"
 #include "mrmp/grid_map.hpp"
-#include "roadmaps/hybrid_grid_roadmap.hpp"
-#include "roadmaps/ompl_lattice_roadmap.hpp"
-#include "roadmaps/prm_roadmap.hpp"
-#include "roadmaps/roadmap_builder_types.hpp"
+#include "mrmp/roadmaps/hybrid_grid_roadmap.hpp"
+#include "mrmp/roadmaps/ompl_lattice_roadmap.hpp"
+#include "mrmp/roadmaps/prm_roadmap.hpp"
+#include "mrmp/roadmaps/roadmap_builder_types.hpp"
 
 namespace mrmp {
 namespace {

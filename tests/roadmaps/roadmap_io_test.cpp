@@ -1,4 +1,4 @@
-#include "roadmaps/roadmap_io.hpp"
+#include "mrmp/roadmaps/roadmap_io.hpp"
 
 #include <gtest/gtest.h>
 
@@ -16,8 +16,8 @@
 
 #include "mrmp/error.hpp"
 #include "mrmp/grid_map.hpp"
-#include "roadmaps/hybrid_grid_roadmap.hpp"
-#include "roadmaps/prm_roadmap.hpp"
+#include "mrmp/roadmaps/hybrid_grid_roadmap.hpp"
+#include "mrmp/roadmaps/prm_roadmap.hpp"
 #include "test_support.hpp"
 
 namespace mrmp {

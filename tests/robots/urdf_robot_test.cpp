@@ -1,4 +1,4 @@
-#include "robots/urdf_robot.hpp"
+#include "mrmp/robots/urdf_robot.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -10,7 +10,7 @@
 #include <console_bridge/console.h>
 #include <gtest/gtest.h>
 
-#include "geometry/rigid_body.hpp"
+#include "mrmp/geometry/rigid_body.hpp"
 #include "mrmp/error.hpp"
 
 namespace fs = std::filesystem;

@@ -7,11 +7,11 @@
 #include <random>
 
 #include "brute_force.hpp"
-#include "envs/lattice_conflict_checker.hpp"
-#include "envs/problem.hpp"
+#include "mrmp/envs/lattice_conflict_checker.hpp"
+#include "mrmp/envs/problem.hpp"
 #include "mrmp/error.hpp"
 #include "mrmp/validate.hpp"
-#include "solvers/solver_registry.hpp"
+#include "mrmp/solvers/solver_registry.hpp"
 
 namespace mrmp {
 namespace {

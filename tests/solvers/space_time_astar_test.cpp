@@ -1,4 +1,4 @@
-#include "solvers/space_time_astar.hpp"
+#include "mrmp/solvers/space_time_astar.hpp"
 
 #include <gtest/gtest.h>
 

@@ -5,10 +5,10 @@
 
 #include <map>
 
-#include "envs/problem.hpp"
-#include "experiments/report_data.hpp"
+#include "mrmp/envs/problem.hpp"
+#include "mrmp/experiments/report_data.hpp"
 #include "mrmp/validate.hpp"
-#include "solvers/solver_registry.hpp"
+#include "mrmp/solvers/solver_registry.hpp"
 #include "test_support.hpp"
 
 namespace mrmp {

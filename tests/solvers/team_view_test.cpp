@@ -1,14 +1,14 @@
 // The conflict avoidance table's counting and the team view's incremental bookkeeping, checked
 // against the conflict model queried directly.
 
-#include "solvers/team_view.hpp"
+#include "mrmp/solvers/team_view.hpp"
 
 #include <gtest/gtest.h>
 
 #include <map>
 #include <random>
 
-#include "envs/problem.hpp"
+#include "mrmp/envs/problem.hpp"
 
 namespace mrmp {
 namespace {

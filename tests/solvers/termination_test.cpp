@@ -8,10 +8,10 @@
 #include <chrono>
 #include <thread>
 
-#include "envs/problem.hpp"
+#include "mrmp/envs/problem.hpp"
 #include "mrmp/error.hpp"
-#include "solvers/distance_table.hpp"
-#include "solvers/solver_registry.hpp"
+#include "mrmp/solvers/distance_table.hpp"
+#include "mrmp/solvers/solver_registry.hpp"
 
 namespace mrmp {
 namespace {
