@@ -123,17 +123,19 @@ SvgPlot successPlot(const std::vector<const ReportRecord*>& records,
       newPlot(title + ": success rate", "agents", "fraction of scenarios solved", options);
   plot.setYRange(-0.04, 1.04);
   const std::vector<int> rs = resolutionsOf(records);
+  // Scenarios present at each resolution, per map, and the agent counts seen.
+  std::vector<std::set<std::pair<std::string, std::string>>> units(rs.size());
+  std::vector<std::set<int>> counts(rs.size());
+  for (const ReportRecord* r : records) {
+    const auto ri = std::size_t(std::find(rs.begin(), rs.end(), r->resolution) - rs.begin());
+    units[ri].emplace(r->map, r->unit);
+    counts[ri].insert(r->agents);
+  }
+  // Solver by solver, as in every figure, each resolution a dash.
   const std::size_t series = rs.size() * solvers.size();
-  for (std::size_t ri = 0; ri < rs.size(); ++ri) {
-    // Scenarios present at this resolution, per map, and the agent counts seen.
-    std::set<std::pair<std::string, std::string>> units;
-    std::set<int> counts;
-    for (const ReportRecord* r : records) {
-      if (r->resolution != rs[ri]) continue;
-      units.emplace(r->map, r->unit);
-      counts.insert(r->agents);
-    }
-    for (std::size_t si = 0; si < solvers.size(); ++si) {
+  for (std::size_t si = 0; si < solvers.size(); ++si) {
+    const SolverStyle style = styleOf(styles, solvers[si]);
+    for (std::size_t ri = 0; ri < rs.size(); ++ri) {
       std::map<int, std::set<std::pair<std::string, std::string>>> solved_at;
       for (const ReportRecord* r : records) {
         if (r->solved && r->solver == solvers[si] && r->resolution == rs[ri]) {
@@ -141,16 +143,15 @@ SvgPlot successPlot(const std::vector<const ReportRecord*>& records,
         }
       }
       if (solved_at.empty()) continue;
-      const SolverStyle style = styleOf(styles, solvers[si]);
       PlotSeries s;
       s.label = seriesLabel(solvers[si], rs[ri]);
       s.color = style.color;
       s.marker = style.marker;
       s.dash = resolutionDash(ri);
       s.style = PlotStyle::LinePoints;
-      s.x_offset_pt = offset(ri * solvers.size() + si, series, 1.6);
-      for (const int k : counts) {
-        s.points.emplace_back(k, double(solved_at[k].size()) / double(units.size()));
+      s.x_offset_pt = offset(si * rs.size() + ri, series, 1.6);
+      for (const int k : counts[ri]) {
+        s.points.emplace_back(k, double(solved_at[k].size()) / double(units[ri].size()));
       }
       plot.add(std::move(s));
     }

@@ -14,8 +14,8 @@ constexpr double kTickFont = SvgPlot::kMinFontPt;  // tick labels and legend
 constexpr double kLabelFont = 9.0;                 // axis labels
 constexpr double kTitleFont = 10.0;                // title, when shown
 constexpr double kLeft = 44.0;                     // room for tick labels and the y label
-constexpr double kRight = 8.0;
-constexpr double kAxisBelow = 28.0;  // x tick labels and the x label
+constexpr double kRight = 14.0;                    // room for the last x tick label
+constexpr double kAxisBelow = 28.0;                // x tick labels and the x label
 constexpr double kLegendRow = 11.0;
 constexpr double kMarkerRadius = 2.4;
 
