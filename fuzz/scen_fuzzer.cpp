@@ -26,7 +26,7 @@ const std::shared_ptr<const mrmp::ProblemSetting>& setting() {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace mrmp;
-  const GridMap& map = setting()->map();
+  const GridMap& map = *setting()->map;
   const std::string path = fuzz::writeInput("input.scen", data, size);
   Scenario scen;
   if (!fuzz::loads([&] { scen = loadMovingAiScenario(path); }, path)) return 0;
