@@ -11,24 +11,23 @@
 
 #include <array>
 #include <cstdint>
-#include <map>
 #include <memory>
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
-#include "envs/movingai.hpp"
-#include "envs/problem_spec.hpp"
-#include "envs/robot_body.hpp"
-#include "envs/workspace.hpp"
+#include "mrmp/envs/movingai.hpp"
+#include "mrmp/envs/problem_spec.hpp"
+#include "mrmp/envs/robot_body.hpp"
+#include "mrmp/envs/workspace.hpp"
 #include "mrmp/conflict_checker.hpp"
 #include "mrmp/geometric_model.hpp"
 #include "mrmp/grid_map.hpp"
 #include "mrmp/instance.hpp"
 #include "mrmp/termination.hpp"
-#include "roadmaps/build_budget.hpp"
-#include "roadmaps/hybrid_grid_roadmap.hpp"
+#include "mrmp/roadmaps/build_budget.hpp"
+#include "mrmp/roadmaps/hybrid_grid_roadmap.hpp"
 
 namespace mrmp {
 
