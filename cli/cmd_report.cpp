@@ -6,8 +6,8 @@
 
 #include "cli/commands.hpp"
 #include "cli/number_checks.hpp"
-#include "experiments/report.hpp"
-#include "experiments/report_ompl_log.hpp"
+#include "mrmp/experiments/report.hpp"
+#include "mrmp/experiments/report_ompl_log.hpp"
 
 namespace mrmp::cli {
 namespace {

@@ -1,4 +1,4 @@
-#include "experiments/report.hpp"
+#include "mrmp/experiments/report.hpp"
 
 #include <fcntl.h>
 #include <spawn.h>
@@ -16,14 +16,14 @@
 #include <utility>
 #include <vector>
 
-#include "envs/movingai.hpp"
-#include "experiments/csv_table.hpp"
-#include "experiments/map_topology.hpp"
-#include "experiments/report_data.hpp"
-#include "experiments/report_figures.hpp"
-#include "experiments/report_index.hpp"
+#include "mrmp/envs/movingai.hpp"
 #include "mrmp/error.hpp"
-#include "roadmaps/hybrid_grid_roadmap.hpp"
+#include "mrmp/experiments/csv_table.hpp"
+#include "mrmp/experiments/map_topology.hpp"
+#include "mrmp/experiments/report_data.hpp"
+#include "mrmp/experiments/report_figures.hpp"
+#include "mrmp/experiments/report_index.hpp"
+#include "mrmp/roadmaps/hybrid_grid_roadmap.hpp"
 
 extern char** environ;
 

@@ -1,4 +1,4 @@
-#include "experiments/report_data.hpp"
+#include "mrmp/experiments/report_data.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -6,10 +6,10 @@
 #include <map>
 #include <set>
 
-#include "experiments/csv_table.hpp"
-#include "experiments/map_topology.hpp"
-#include "experiments/result_row.hpp"
 #include "mrmp/error.hpp"
+#include "mrmp/experiments/csv_table.hpp"
+#include "mrmp/experiments/map_topology.hpp"
+#include "mrmp/experiments/result_row.hpp"
 
 namespace mrmp {
 namespace {

@@ -1,4 +1,4 @@
-#include "experiments/report_figures.hpp"
+#include "mrmp/experiments/report_figures.hpp"
 
 #include <algorithm>
 #include <cmath>

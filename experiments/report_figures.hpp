@@ -24,8 +24,8 @@
 #include <string>
 #include <vector>
 
-#include "experiments/report_data.hpp"
-#include "experiments/svg_plot.hpp"
+#include "mrmp/experiments/report_data.hpp"
+#include "mrmp/experiments/svg_plot.hpp"
 
 namespace mrmp {
 

@@ -1,10 +1,10 @@
-#include "experiments/report_index.hpp"
+#include "mrmp/experiments/report_index.hpp"
 
 #include <algorithm>
 #include <cstdio>
 #include <set>
 
-#include "experiments/svg_plot.hpp"
+#include "mrmp/experiments/svg_plot.hpp"
 
 namespace mrmp {
 namespace {

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "experiments/report_data.hpp"
-#include "experiments/report_figures.hpp"
+#include "mrmp/experiments/report_data.hpp"
+#include "mrmp/experiments/report_figures.hpp"
 
 namespace mrmp {
 

@@ -1,4 +1,4 @@
-#include "experiments/report_ompl_log.hpp"
+#include "mrmp/experiments/report_ompl_log.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -8,9 +8,9 @@
 #include <set>
 #include <vector>
 
-#include "experiments/report_data.hpp"
-#include "experiments/result_row.hpp"
 #include "mrmp/error.hpp"
+#include "mrmp/experiments/report_data.hpp"
+#include "mrmp/experiments/result_row.hpp"
 
 namespace mrmp {
 namespace {

@@ -1,4 +1,4 @@
-#include "experiments/svg_plot.hpp"
+#include "mrmp/experiments/svg_plot.hpp"
 
 #include <algorithm>
 #include <cmath>

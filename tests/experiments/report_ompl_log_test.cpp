@@ -1,7 +1,7 @@
 // `mrmp report --format ompl-log`: the OMPL benchmark log, and Planner Arena's Debian script
 // (ompl_benchmark_statistics, package ompl-demos) turning it into its SQLite database.
 
-#include "experiments/report_ompl_log.hpp"
+#include "mrmp/experiments/report_ompl_log.hpp"
 
 #include <unistd.h>
 
@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "experiment_fixture.hpp"
-#include "experiments/result_row.hpp"
 #include "mrmp/error.hpp"
+#include "mrmp/experiments/result_row.hpp"
 
 namespace mrmp {
 namespace {

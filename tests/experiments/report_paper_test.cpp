@@ -15,10 +15,10 @@
 #include <vector>
 
 #include "experiment_fixture.hpp"
-#include "experiments/report.hpp"
-#include "experiments/report_figures.hpp"
-#include "experiments/result_row.hpp"
 #include "mrmp/error.hpp"
+#include "mrmp/experiments/report.hpp"
+#include "mrmp/experiments/report_figures.hpp"
+#include "mrmp/experiments/result_row.hpp"
 
 namespace mrmp {
 namespace {

@@ -1,4 +1,4 @@
-#include "experiments/report.hpp"
+#include "mrmp/experiments/report.hpp"
 
 #include <gtest/gtest.h>
 
@@ -6,11 +6,11 @@
 #include <string>
 
 #include "experiment_fixture.hpp"
-#include "experiments/csv_table.hpp"
-#include "experiments/map_topology.hpp"
-#include "experiments/report_data.hpp"
-#include "experiments/result_row.hpp"
 #include "mrmp/error.hpp"
+#include "mrmp/experiments/csv_table.hpp"
+#include "mrmp/experiments/map_topology.hpp"
+#include "mrmp/experiments/report_data.hpp"
+#include "mrmp/experiments/result_row.hpp"
 
 namespace mrmp {
 namespace {
