@@ -47,6 +47,7 @@ add_subdirectory(envs)
 add_subdirectory(solvers)
 add_subdirectory(analysis)
 add_subdirectory(experiments)
+add_subdirectory(viz)
 add_subdirectory(cli)
 
 # find_package(mrmp): the exported targets, a package configuration and its version.

@@ -36,6 +36,7 @@ struct SolveOptions {
   double time_limit = 60.0;
   std::uint64_t node_limit = 0;
   std::string plan_out;
+  std::string render;
   std::string paths_out;       // CBSH2-RTC/EECBS paths file
   std::string visualizer_out;  // mapf-visualizer result file
   bool json = false;
@@ -124,6 +125,9 @@ int run(const SolveOptions& o) {
   }
   if (result.solved() && !o.plan_out.empty()) {
     savePlan(problem.instance, result.solution, o.plan_out);
+  }
+  if (result.solved() && !o.render.empty()) {
+    writePlanAnimation(problem, result.solution, o.render);
   }
   if (result.solved() && !o.paths_out.empty()) {
     savePathsPlan(problem.instance, result.solution, o.paths_out);
@@ -229,6 +233,8 @@ Command addSolveCommand(CLI::App& app) {
   sub->add_option("--node-limit", o->node_limit, "High-level nodes before giving up (0: none)")
       ->check(nonNegativeInteger());
   sub->add_option("-o,--plan-out", o->plan_out, "Write the plan (JSON) here");
+  sub->add_option("--render", o->render,
+                  "Write the plan's animation here (HTML, as mrmp render --out writes it)");
   sub->add_option("--output-paths", o->paths_out,
                   "Also write the plan as CBSH2-RTC/EECBS paths ('Agent i: (row,col)->...'); grid "
                   "maps only: cells at r = 1, lattice points (cell x r) at r > 1");

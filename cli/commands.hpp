@@ -3,8 +3,15 @@
 // command: the subcommand it created and what runs it once the command line is parsed.
 
 #include <functional>
+#include <string>
 
 #include <CLI/CLI.hpp>
+
+#include "mrmp/path.hpp"
+
+namespace mrmp {
+struct Problem;
+}  // namespace mrmp
 
 namespace mrmp::cli {
 
@@ -28,5 +35,11 @@ Command addValidateCommand(CLI::App& app);
 Command addExperimentCommand(CLI::App& app);
 Command addMergeCommand(CLI::App& app);
 Command addReportCommand(CLI::App& app);
+Command addRenderCommand(CLI::App& app);
+
+/// Writes the HTML animation of `solution` on `problem` to `html_file` (cli/cmd_render.cpp;
+/// used by `solve --render`). Throws InputError when it cannot be written.
+void writePlanAnimation(const Problem& problem, const Solution& solution,
+                        const std::string& html_file);
 
 }  // namespace mrmp::cli

@@ -9,7 +9,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libboost-graph-dev
   nlohmann-json3-dev libcli11-dev libyaml-cpp-dev
-  python3-matplotlib librsvg2-bin ompl-demos
+  python3-matplotlib librsvg2-bin ompl-demos chromium
   slurm-wlm munge
 )
 
