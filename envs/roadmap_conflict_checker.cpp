@@ -1,10 +1,16 @@
 #include "envs/roadmap_conflict_checker.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <exception>
 #include <limits>
+#include <mutex>
 #include <numeric>
+#include <system_error>
+#include <thread>
 #include <unordered_map>
+#include <utility>
 
 #include "geometry/swept.hpp"
 #include "mrmp/error.hpp"
@@ -65,30 +71,98 @@ struct Disc {
 
 constexpr const char* kStep = "conflict tables";
 
-// Candidate pairs of discs from two lists, by a uniform grid over the second.
-template <class F>
-void forCandidatePairs(const std::vector<Disc>& as, const std::vector<Disc>& bs, F&& f) {
-  double cell = 1e-9;
-  for (const Disc& d : as) cell = std::max(cell, 2 * d.r);
-  for (const Disc& d : bs) cell = std::max(cell, 2 * d.r);
-  auto key = [&](double x, double y) {
-    const auto ix = std::int64_t(std::floor(x / cell)), iy = std::int64_t(std::floor(y / cell));
-    return (std::uint64_t(ix) << 32) ^ std::uint64_t(std::uint32_t(iy));
-  };
-  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> grid;
-  for (std::uint32_t j = 0; j < bs.size(); ++j) grid[key(bs[j].x, bs[j].y)].push_back(j);
-  for (std::uint32_t i = 0; i < as.size(); ++i) {
-    const Disc& a = as[i];
+// Rows handed to a thread at a time, between two termination checks.
+constexpr std::uint32_t kRowBlock = 8;
+
+// Uniform grid over a list of discs, for the discs of the list that overlap a given disc.
+class DiscGrid {
+ public:
+  // Cells fit the largest disc of both lists, so overlapping discs are in neighbouring cells.
+  DiscGrid(const std::vector<Disc>& as, const std::vector<Disc>& bs) : bs_(bs) {
+    for (const Disc& d : as) cell_ = std::max(cell_, 2 * d.r);
+    for (const Disc& d : bs) cell_ = std::max(cell_, 2 * d.r);
+    for (std::uint32_t j = 0; j < bs.size(); ++j) cells_[key(bs[j].x, bs[j].y)].push_back(j);
+  }
+
+  // Calls f(j) for every disc j of the list that overlaps (or touches) `a`.
+  template <class F>
+  void forOverlapping(const Disc& a, F&& f) const {
     for (int dy = -1; dy <= 1; ++dy) {
       for (int dx = -1; dx <= 1; ++dx) {
-        const auto it = grid.find(key(a.x + dx * cell, a.y + dy * cell));
-        if (it == grid.end()) continue;
+        const auto it = cells_.find(key(a.x + dx * cell_, a.y + dy * cell_));
+        if (it == cells_.end()) continue;
         for (std::uint32_t j : it->second) {
-          const Disc& b = bs[j];
+          const Disc& b = bs_[j];
           const double reach = a.r + b.r;
-          if ((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) <= reach * reach) f(i, j);
+          if ((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) <= reach * reach) f(j);
         }
       }
+    }
+  }
+
+ private:
+  std::uint64_t key(double x, double y) const {
+    const auto ix = std::int64_t(std::floor(x / cell_)), iy = std::int64_t(std::floor(y / cell_));
+    return (std::uint64_t(ix) << 32) ^ std::uint64_t(std::uint32_t(iy));
+  }
+
+  const std::vector<Disc>& bs_;
+  double cell_ = 1e-9;
+  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> cells_;
+};
+
+// A conflict between place i of one type and place j of the other.
+using Hit = std::pair<std::uint32_t, std::uint32_t>;
+
+// Calls row(i, hits) for every row i < rows on up to `threads` threads, each appending to a list
+// of its own; returns the lists. The first exception of any thread (Interrupted included) stops
+// the others and is rethrown.
+template <class F>
+std::vector<std::vector<Hit>> parallelRows(std::uint32_t rows, unsigned threads,
+                                           const Termination* termination, const F& row) {
+  threads = std::max(1u, std::min(threads, rows / kRowBlock + 1));
+  std::vector<std::vector<Hit>> hits(threads);
+  std::atomic<std::uint32_t> next{0};
+  std::atomic<bool> failed{false};
+  std::mutex mutex;
+  std::exception_ptr error;
+  auto work = [&](unsigned t) {
+    try {
+      while (!failed.load(std::memory_order_relaxed)) {
+        const std::uint32_t begin = next.fetch_add(kRowBlock);
+        if (begin >= rows) return;
+        throwIfStopped(termination, kStep);
+        const std::uint32_t end = std::min(rows, begin + kRowBlock);
+        for (std::uint32_t i = begin; i < end; ++i) row(i, hits[t]);
+      }
+    } catch (...) {
+      const std::lock_guard<std::mutex> lock(mutex);
+      if (!error) error = std::current_exception();
+      failed = true;
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) {
+    try {
+      pool.emplace_back(work, t);
+    } catch (const std::system_error&) {
+      break;  // no more threads to be had: the others share the rows
+    }
+  }
+  work(0);
+  for (std::thread& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+  return hits;
+}
+
+// Rows of both orders from the hits (for one type with itself: `same`, rows only).
+void addHits(const std::vector<std::vector<Hit>>& hits, bool same,
+             std::vector<std::vector<std::uint32_t>>& rows,
+             std::vector<std::vector<std::uint32_t>>& cols) {
+  for (const auto& list : hits) {
+    for (const auto& [i, j] : list) {
+      rows[i].push_back(j);
+      (same ? rows[j] : cols[j]).push_back(i);
     }
   }
 }
@@ -111,7 +185,8 @@ void toRows(std::vector<std::vector<std::uint32_t>>& rows, std::vector<std::uint
 RoadmapConflictChecker::RoadmapConflictChecker(const Instance& instance,
                                                std::vector<std::shared_ptr<const RobotBody>> bodies,
                                                EdgeCheck edge_check, const Termination* termination,
-                                               const BuildBudget& budget)
+                                               const BuildBudget& budget,
+                                               const RoadmapConflictOptions& options)
     : edge_check_(edge_check) {
   if (bodies.size() != instance.size()) {
     throw InputError("conflict checker: one robot body per agent expected");
@@ -203,6 +278,10 @@ RoadmapConflictChecker::RoadmapConflictChecker(const Instance& instance,
   }
 
   // Conflict tables of every unordered pair of types; the other order is the transpose.
+  const unsigned threads =
+      options.threads > 0 ? options.threads : std::max(1u, std::thread::hardware_concurrency());
+  std::vector<PlanarOutline> outlines;
+  for (const auto& t : types_) outlines.emplace_back(t->body->robotBody());
   const std::size_t nt = types_.size();
   tables_.resize(nt * nt);
   for (std::size_t ta = 0; ta < nt; ++ta) {
@@ -212,53 +291,72 @@ RoadmapConflictChecker::RoadmapConflictChecker(const Instance& instance,
       const bool same = ta == tb;
       const RigidBody& ba = A.body->robotBody();
       const RigidBody& bb = B.body->robotBody();
+      const PlanarOutline& oa = outlines[ta];
+      const PlanarOutline& ob = outlines[tb];
       const double reach = A.body->radius() + B.body->radius();
       auto table = std::make_unique<Table>();
       auto flipped = std::make_unique<Table>();
-      std::vector<std::vector<std::uint32_t>> rows(A.num_states), cols(B.num_states);
-      std::size_t tested = 0;  // exact tests, between two termination checks
-      forCandidatePairs(state_discs[ta], state_discs[tb], [&](std::uint32_t i, std::uint32_t j) {
-        if (same && j < i) return;  // symmetric: each unordered pair once
-        if (++tested % 1024 == 0) throwIfStopped(termination, kStep);
-        if (!collide(ba, A.state_pose[i], bb, B.state_pose[j])) return;
-        rows[i].push_back(j);
-        (same ? rows[j] : cols[j]).push_back(i);
-      });
+      std::vector<std::vector<std::uint32_t>> rows(A.num_states), cols(same ? 0 : B.num_states);
+      {
+        const DiscGrid grid(state_discs[ta], state_discs[tb]);
+        const auto hits = parallelRows(
+            A.num_states, threads, termination, [&](std::uint32_t i, std::vector<Hit>& out) {
+              const Pose2& pa = A.state_pose[i];
+              grid.forOverlapping(state_discs[ta][i], [&](std::uint32_t j) {
+                if (same && j < i) return;  // symmetric: each unordered pair once
+                const Pose2& pb = B.state_pose[j];
+                if (!surelyApart(oa, pa, ob, pb) && collide(ba, pa, bb, pb)) out.emplace_back(i, j);
+              });
+            });
+        addHits(hits, same, rows, cols);
+      }
       toRows(rows, table->state_offsets, table->state_hits);
       if (!same) toRows(cols, flipped->state_offsets, flipped->state_hits);
       rows.assign(A.num_motions, {});
       cols.assign(same ? 0 : B.num_motions, {});
-      forCandidatePairs(motion_discs[ta], motion_discs[tb], [&](std::uint32_t i, std::uint32_t j) {
-        if (same && j < i) return;
-        if (++tested % 1024 == 0) throwIfStopped(termination, kStep);
-        bool hit;
-        if (edge_check == EdgeCheck::Midpoint) {
-          hit = collide(ba, A.motion_mid[i], bb, B.motion_mid[j]);
-        } else {
-          const Pose2& a0 = A.motion_from[i];
-          const Pose2& a1 = A.motion_to[i];
-          const Pose2& b0 = B.motion_from[j];
-          const Pose2& b1 = B.motion_to[j];
-          // The robots stay within `reach` of their moving centres: skip pairs whose centres
-          // never come that close during the step.
-          const double dx = b0.x - a0.x, dy = b0.y - a0.y;
-          const double wx = (b1.x - b0.x) - (a1.x - a0.x);
-          const double wy = (b1.y - b0.y) - (a1.y - a0.y);
-          const double ww = wx * wx + wy * wy;
-          const double s = ww > 0 ? std::clamp(-(dx * wx + dy * wy) / ww, 0.0, 1.0) : 0.0;
-          const double ex = dx + s * wx, ey = dy + s * wy;
-          hit = ex * ex + ey * ey <= reach * reach && sweptCollide(ba, a0, a1, bb, b0, b1);
-        }
-        if (!hit) return;
-        rows[i].push_back(j);
-        (same ? rows[j] : cols[j]).push_back(i);
-      });
+      {
+        const DiscGrid grid(motion_discs[ta], motion_discs[tb]);
+        const auto hits = parallelRows(
+            A.num_motions, threads, termination, [&](std::uint32_t i, std::vector<Hit>& out) {
+              grid.forOverlapping(motion_discs[ta][i], [&](std::uint32_t j) {
+                if (same && j < i) return;
+                if (motionsCollide(A, i, oa, B, j, ob, reach)) out.emplace_back(i, j);
+              });
+            });
+        addHits(hits, same, rows, cols);
+      }
       toRows(rows, table->motion_offsets, table->motion_hits);
       if (!same) toRows(cols, flipped->motion_offsets, flipped->motion_hits);
       tables_[ta * nt + tb] = std::move(table);
       if (!same) tables_[tb * nt + ta] = std::move(flipped);
     }
   }
+}
+
+bool RoadmapConflictChecker::motionsCollide(const Type& A, std::uint32_t i, const PlanarOutline& oa,
+                                            const Type& B, std::uint32_t j, const PlanarOutline& ob,
+                                            double reach) const {
+  const RigidBody& ba = A.body->robotBody();
+  const RigidBody& bb = B.body->robotBody();
+  if (edge_check_ == EdgeCheck::Midpoint) {
+    const Pose2& ma = A.motion_mid[i];
+    const Pose2& mb = B.motion_mid[j];
+    return !surelyApart(oa, ma, ob, mb) && collide(ba, ma, bb, mb);
+  }
+  const Pose2& a0 = A.motion_from[i];
+  const Pose2& a1 = A.motion_to[i];
+  const Pose2& b0 = B.motion_from[j];
+  const Pose2& b1 = B.motion_to[j];
+  // The robots stay within `reach` of their moving centres: skip pairs whose centres never come
+  // that close during the step.
+  const double dx = b0.x - a0.x, dy = b0.y - a0.y;
+  const double wx = (b1.x - b0.x) - (a1.x - a0.x);
+  const double wy = (b1.y - b0.y) - (a1.y - a0.y);
+  const double ww = wx * wx + wy * wy;
+  const double s = ww > 0 ? std::clamp(-(dx * wx + dy * wy) / ww, 0.0, 1.0) : 0.0;
+  const double ex = dx + s * wx, ey = dy + s * wy;
+  if (ex * ex + ey * ey > reach * reach) return false;
+  return sweptCollide(ba, oa, a0, a1, bb, ob, b0, b1);
 }
 
 RoadmapConflictChecker::~RoadmapConflictChecker() = default;

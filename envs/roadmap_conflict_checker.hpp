@@ -15,6 +15,14 @@
 
 namespace mrmp {
 
+class PlanarOutline;
+
+/// How RoadmapConflictChecker builds its tables. The tables do not depend on these.
+struct RoadmapConflictOptions {
+  /// Threads for the geometric tests (0: std::thread::hardware_concurrency()).
+  unsigned threads = 0;
+};
+
 /// ConflictChecker for any roadmaps: each agent has its roadmap and robot body, agents of the
 /// same (roadmap, body) pair form a robot type.
 ///
@@ -24,20 +32,23 @@ namespace mrmp {
 /// broadphase on bounding discs and the robots' geometry (FCL through RobotBody) as the exact
 /// test, which places of one conflict with which places of the other: states by overlap,
 /// motions by overlap at their midpoints (EdgeCheck::Midpoint) or by a conservative continuous
-/// test of the two synchronised motions (EdgeCheck::Swept). Queries then are lookups in sorted
-/// tables. Construction cost grows with the number of places and their density.
+/// test of the two synchronised motions (EdgeCheck::Swept). Before the FCL test, pairs whose
+/// planar outlines provably stay apart are dropped (surelyApart, sweptSurelyApart): the tables
+/// are exactly those of the FCL tests alone. The tests run on several threads. Queries then are
+/// lookups in sorted tables. Construction cost grows with the number of places and their density.
 class RoadmapConflictChecker : public ConflictChecker {
  public:
   /// `bodies[a]` is agent a's robot body. Throws InputError for a missing roadmap or body,
   /// BudgetError (before building the tables) when the places of all robot types (states and
   /// motions: each vertex twice, each edge its duration twice) are over `budget.max_vertices`,
-  /// and Interrupted when `termination` (may be null; checked every few thousand places) says
-  /// stop.
+  /// and Interrupted when `termination` (may be null; checked every few thousand places and every
+  /// table row) says stop.
   RoadmapConflictChecker(const Instance& instance,
                          std::vector<std::shared_ptr<const RobotBody>> bodies,
                          EdgeCheck edge_check = EdgeCheck::Midpoint,
                          const Termination* termination = nullptr,
-                         const BuildBudget& budget = BuildBudget{});
+                         const BuildBudget& budget = BuildBudget{},
+                         const RoadmapConflictOptions& options = RoadmapConflictOptions{});
   ~RoadmapConflictChecker() override;
 
   std::optional<Conflict> firstConflict(const Solution& solution) const override;
@@ -61,6 +72,9 @@ class RoadmapConflictChecker : public ConflictChecker {
   const Table& table(AgentId a, AgentId b) const;
   bool statesHit(AgentId a, const Place& x, AgentId b, const Place& y) const;
   bool motionsHit(AgentId a, const Place& x, AgentId b, const Place& y) const;
+  // The exact test of motion i of A against motion j of B, for the tables.
+  bool motionsCollide(const Type& A, std::uint32_t i, const PlanarOutline& oa, const Type& B,
+                      std::uint32_t j, const PlanarOutline& ob, double reach) const;
 
   EdgeCheck edge_check_;
   std::vector<std::unique_ptr<Type>> types_;

@@ -10,6 +10,8 @@
 /// conservative: a motion is reported colliding when freedom cannot be proven with steps of at
 /// least `min_interval` of the motion, or within a bounded number of steps.
 
+#include <vector>
+
 #include "geometry/obstacle_set.hpp"
 #include "geometry/pose2.hpp"
 #include "geometry/rigid_body.hpp"
@@ -26,6 +28,52 @@ double sweepLength(const RigidBody& body, const Pose2& p0, const Pose2& p1);
 /// interval (both with constant speed in x, y and yaw), intersect at a common instant.
 bool sweptCollide(const RigidBody& a, const Pose2& pa0, const Pose2& pa1, const RigidBody& b,
                   const Pose2& pb0, const Pose2& pb1, double min_interval = kSweptMinInterval);
+
+/// A planar outline of a rigid body, for quick proofs that two bodies stay apart: per shape of
+/// the body, a convex polygon grown by a radius that contains the shape's projection onto the xy
+/// plane (in the body frame; primitives as grown by a positive offset, unshrunk by a negative
+/// one). Two bodies whose outlines are apart are apart in space; the converse does not hold (the
+/// outlines ignore heights, and meshes count as solid).
+class PlanarOutline {
+ public:
+  /// One convex piece: the corners of a polygon (counter-clockwise; one corner for a point, two
+  /// for a segment), grown by `radius`.
+  struct Piece {
+    std::vector<Eigen::Vector2d> corners;
+    double radius = 0.0;
+    double reach = 0.0;  ///< largest distance of a point of the piece from the body's z axis
+  };
+
+  /// The outline of `body`, one piece per shape.
+  explicit PlanarOutline(const RigidBody& body);
+
+  /// The pieces, in the order of the body's shapes.
+  const std::vector<Piece>& pieces() const noexcept { return pieces_; }
+
+ private:
+  std::vector<Piece> pieces_;
+};
+
+/// A quick exclusion test for collide(): true when the outlines of a at pa and b at pb are so far
+/// apart that collide(a, pa, b, pb) is certainly false. `oa` and `ob` are the outlines of a and b.
+bool surelyApart(const PlanarOutline& oa, const Pose2& pa, const PlanarOutline& ob,
+                 const Pose2& pb);
+
+/// A quick exclusion test for sweptCollide(): true when the outlines stay so far apart during the
+/// motions that sweptCollide(a, pa0, pa1, b, pb0, pb1, min_interval) is certainly false (apart
+/// by more than FCL's accuracy and by enough for its advancement to finish within its step
+/// budget). Planar conservative advancement on the outlines: much cheaper than the FCL queries.
+/// False says nothing. `oa` and `ob` are the outlines of a and b.
+bool sweptSurelyApart(const RigidBody& a, const PlanarOutline& oa, const Pose2& pa0,
+                      const Pose2& pa1, const RigidBody& b, const PlanarOutline& ob,
+                      const Pose2& pb0, const Pose2& pb1, double min_interval = kSweptMinInterval);
+
+/// sweptCollide(a, pa0, pa1, b, pb0, pb1, min_interval), the same answer faster with the outlines
+/// `oa` of a and `ob` of b: FCL at the first instants only where the outlines meet (nearest
+/// first), then sweptSurelyApart before FCL's advancement.
+bool sweptCollide(const RigidBody& a, const PlanarOutline& oa, const Pose2& pa0, const Pose2& pa1,
+                  const RigidBody& b, const PlanarOutline& ob, const Pose2& pb0, const Pose2& pb1,
+                  double min_interval = kSweptMinInterval);
 
 /// Whether `body` moving from p0 to p1 touches any obstacle of `obstacles` at any instant.
 bool sweptCollide(const ObstacleSet& obstacles, const RigidBody& body, const Pose2& p0,
