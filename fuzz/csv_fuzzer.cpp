@@ -73,6 +73,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   ReportOptions options;
   options.results = path;
   options.out_dir = (fuzz::workDir() / "report").string();
+  options.pdf_converter.clear();  // no child process per input: the PDFs add nothing to check
   fuzz::loads([&] { writeReport(options); }, fuzz::workDir().string());
   std::error_code ec;
   fs::remove_all(options.out_dir, ec);
