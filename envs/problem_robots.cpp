@@ -78,7 +78,16 @@ Roadmap prmRoadmap(const ProblemSetting& s, const Validity& v,
   timing.angular_speed = rm.angular_speed;
   const ConfigSpace space = s.spec.rotation ? ConfigSpace::SE2 : ConfigSpace::R2;
   const ConfigBounds cb{ws.min_x, ws.max_x, ws.min_y, ws.max_y};
-  return buildPrmRoadmapWith(space, cb, v.state, v.motion, prm, timing, required);
+  try {
+    return buildPrmRoadmapWith(space, cb, v.state, v.motion, prm, timing, required);
+  } catch (const BudgetError&) {
+    throw;
+  } catch (const ParseError&) {
+    throw;
+  } catch (const InputError& e) {
+    // What the file's checks let through, e.g. fewer vertices than the type's starts and goals.
+    specError(s.spec, rm.lines.vertices > 0 ? rm.lines.vertices : rm.lines.roadmap, e.what());
+  }
 }
 
 // Every start and goal of a lattice type is a lattice point of its roadmap.
