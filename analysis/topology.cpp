@@ -175,21 +175,24 @@ TopologyStats topologyStats(const Roadmap& roadmap, const BetweennessResult& bc,
     st.high_mean_elongation = elongation_sum / double(st.high_vertices);
   }
 
-  Components lc = components(roadmap, low);
-  st.low_regions = lc.sizes.size();
-  std::sort(lc.sizes.begin(), lc.sizes.end());
+  std::vector<std::size_t> regions = components(roadmap, low).sizes;
+  regions.erase(std::remove_if(regions.begin(), regions.end(),
+                               [&](std::size_t s) { return s < params.min_region_vertices; }),
+                regions.end());
+  std::sort(regions.begin(), regions.end());
+  st.low_regions = regions.size();
   std::size_t large_vertices = 0;
-  for (std::size_t s : lc.sizes) {
+  for (std::size_t s : regions) {
     if (double(s) * space.area_per_vertex >= params.large_open_space_cells) {
       ++st.large_low_regions;
       large_vertices += s;
     }
   }
-  if (!lc.sizes.empty()) {
-    st.largest_low_region_cells = double(lc.sizes.back()) * space.area_per_vertex;
-    const std::size_t m = lc.sizes.size();
+  if (!regions.empty()) {
+    st.largest_low_region_cells = double(regions.back()) * space.area_per_vertex;
+    const std::size_t m = regions.size();
     const double median =
-        m % 2 ? double(lc.sizes[m / 2]) : 0.5 * double(lc.sizes[m / 2 - 1] + lc.sizes[m / 2]);
+        m % 2 ? double(regions[m / 2]) : 0.5 * double(regions[m / 2 - 1] + regions[m / 2]);
     st.median_low_region_cells = median * space.area_per_vertex;
   }
   st.large_low_share = double(large_vertices) / double(n);

@@ -52,6 +52,9 @@ struct TopologyParams {
   double high_sd = 2.0;
   /// Low-centrality vertices: raw BC < low_fraction * mean.
   double low_fraction = 0.75;
+  /// Low-centrality regions of fewer vertices are not counted as regions (single vertices are
+  /// the corners of a small grid, or cells in the lee of one obstacle).
+  std::size_t min_region_vertices = 2;
   /// A high-centrality component is a chain when (diameter + 1)^2 / size reaches this.
   double chain_min_elongation = 8.0;
   /// A low-centrality region of at least this many cells is a large open space (800 cells is
@@ -120,7 +123,7 @@ struct TopologyStats {
   double low_threshold = 0.0;             ///< raw BC below which a vertex is low-centrality
   std::size_t low_vertices = 0;           ///< low-centrality vertices
   double low_share = 0.0;                 ///< low_vertices / vertices
-  std::size_t low_regions = 0;            ///< connected low-centrality regions
+  std::size_t low_regions = 0;            ///< regions of at least min_region_vertices
   std::size_t large_low_regions = 0;      ///< regions of at least large_open_space_cells
   double largest_low_region_cells = 0.0;  ///< area of the largest region (cells)
   double median_low_region_cells = 0.0;   ///< median region area (cells)

@@ -5,4 +5,7 @@ set_target_properties(mrmp_cli PROPERTIES OUTPUT_NAME mrmp RUNTIME_OUTPUT_DIRECT
 target_include_directories(mrmp_cli PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(mrmp_cli PRIVATE mrmp::envs mrmp::roadmaps mrmp::solvers mrmp::experiments mrmp::viz CLI11::CLI11
                                        nlohmann_json::nlohmann_json mrmp::warnings)
+# mrmp topology: betweenness centrality and topology classes
+target_sources(mrmp_cli PRIVATE cmd_topology.cpp)
+target_link_libraries(mrmp_cli PRIVATE mrmp::analysis)
 install(TARGETS mrmp_cli RUNTIME DESTINATION bin)

@@ -35,6 +35,7 @@ Command addValidateCommand(CLI::App& app);
 Command addExperimentCommand(CLI::App& app);
 Command addMergeCommand(CLI::App& app);
 Command addReportCommand(CLI::App& app);
+Command addTopologyCommand(CLI::App& app);
 Command addRenderCommand(CLI::App& app);
 
 /// Writes the HTML animation of `solution` on `problem` to `html_file` (cli/cmd_render.cpp;

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
       addRoadmapCommand(app),  addGenerateCommand(app),   addSolveCommand(app),
       addValidateCommand(app), addExperimentCommand(app), addMergeCommand(app),
       addReportCommand(app),   addRenderCommand(app),
+      addTopologyCommand(app),
   };
   try {
     app.parse(argc, argv);
