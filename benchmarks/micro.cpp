@@ -4,8 +4,12 @@
 
 #include <benchmark/benchmark.h>
 
+#include <filesystem>
+
 #include "mrmp/envs/map_generator.hpp"
 #include "mrmp/envs/problem.hpp"
+#include "mrmp/envs/problem_file.hpp"
+#include "mrmp/envs/roadmap_conflict_checker.hpp"
 #include "mrmp/solvers/solver_registry.hpp"
 #include "mrmp/solvers/space_time_astar.hpp"
 #include "mrmp/solvers/team_view.hpp"
@@ -146,6 +150,33 @@ void BM_AvoidanceRebuild(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_AvoidanceRebuild)->Args({1, 32})->Args({4, 32})->Unit(benchmark::kMicrosecond);
+
+// The swept conflict tables of examples/problems/warehouse.yaml (three robot types on SE(2) PRMs,
+// one of them a mesh): the slow part of setting up robot problems. Argument: threads.
+void BM_SweptConflictTable(benchmark::State& state) {
+  static const mrmp::Problem problem = [] {
+    const auto file = std::filesystem::path(__FILE__).parent_path().parent_path() / "examples" /
+                      "problems" / "warehouse.yaml";
+    mrmp::ProblemSpec spec = mrmp::parseProblemFile(file.string());
+    spec.edge_check = mrmp::EdgeCheck::Midpoint;  // the roadmaps only: the tables are measured
+    return mrmp::buildProblem(spec);
+  }();
+  mrmp::RoadmapConflictOptions options;
+  options.threads = unsigned(state.range(0));
+  std::size_t entries = 0;
+  for (auto _ : state) {
+    const mrmp::RoadmapConflictChecker checker(problem.instance, problem.bodies,
+                                               mrmp::EdgeCheck::Swept, nullptr, {}, options);
+    entries = checker.tableEntries();
+  }
+  state.counters["entries"] = double(entries);
+}
+BENCHMARK(BM_SweptConflictTable)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->UseRealTime();
 
 }  // namespace
 

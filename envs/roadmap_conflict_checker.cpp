@@ -29,6 +29,8 @@ struct RoadmapConflictChecker::Type {
   std::vector<Place> state_place, motion_place;  // index -> place
   std::vector<Pose2> state_pose;                 // index -> pose
   std::vector<Pose2> motion_from, motion_mid, motion_to;
+  // The state whose pose is exactly a motion's start (end), or kNoState.
+  std::vector<std::uint32_t> from_state, to_state;
 
   std::uint32_t stateIndex(const Place& p) const {
     return p.atVertex() ? p.vertex : interior_offset[p.edge] + std::uint32_t(p.step - 1);
@@ -70,6 +72,10 @@ struct Disc {
 };
 
 constexpr const char* kStep = "conflict tables";
+
+constexpr std::uint32_t kNoState = std::numeric_limits<std::uint32_t>::max();
+
+bool samePose(const Pose2& a, const Pose2& b) { return a.x == b.x && a.y == b.y && a.yaw == b.yaw; }
 
 // Rows handed to a thread at a time, between two termination checks.
 constexpr std::uint32_t kRowBlock = 8;
@@ -258,6 +264,21 @@ RoadmapConflictChecker::RoadmapConflictChecker(const Instance& instance,
       }
     }
     const double radius = t.body->radius();
+    // The state at the start (end: 1) of motion p, when its pose is exactly the one sweptCollide
+    // tests there (`pose`, interpolated).
+    auto stateAt = [&](const Place& p, int end, const Pose2& pose) {
+      Place q = p;
+      if (!p.atVertex()) {
+        q.step += end;
+        if (q.step == 0) {
+          q = vertexPlace(r.source(p.edge));
+        } else if (q.step == r.duration(p.edge)) {
+          q = vertexPlace(r.target(p.edge));
+        }
+      }
+      const std::uint32_t s = t.stateIndex(q);
+      return samePose(t.state_pose[s], pose) ? s : kNoState;
+    };
     for (const Place& p : t.state_place) {
       if ((t.state_pose.size() & 0xffff) == 0) throwIfStopped(termination, kStep);
       t.state_pose.push_back(t.body->pose(t.config(p, 0.0).data()));
@@ -268,6 +289,8 @@ RoadmapConflictChecker::RoadmapConflictChecker(const Instance& instance,
       const Pose2 a = t.body->pose(t.config(p, 0.0).data());
       const Pose2 m = t.body->pose(t.config(p, 0.5).data());
       const Pose2 b = t.body->pose(t.config(p, 1.0).data());
+      t.from_state.push_back(stateAt(p, 0, interpolate(a, b, 0.0)));
+      t.to_state.push_back(stateAt(p, 1, interpolate(a, b, 1.0)));
       t.motion_from.push_back(a);
       t.motion_mid.push_back(m);
       t.motion_to.push_back(b);
@@ -320,7 +343,7 @@ RoadmapConflictChecker::RoadmapConflictChecker(const Instance& instance,
             A.num_motions, threads, termination, [&](std::uint32_t i, std::vector<Hit>& out) {
               grid.forOverlapping(motion_discs[ta][i], [&](std::uint32_t j) {
                 if (same && j < i) return;
-                if (motionsCollide(A, i, oa, B, j, ob, reach)) out.emplace_back(i, j);
+                if (motionsCollide(A, i, oa, B, j, ob, reach, *table)) out.emplace_back(i, j);
               });
             });
         addHits(hits, same, rows, cols);
@@ -335,7 +358,7 @@ RoadmapConflictChecker::RoadmapConflictChecker(const Instance& instance,
 
 bool RoadmapConflictChecker::motionsCollide(const Type& A, std::uint32_t i, const PlanarOutline& oa,
                                             const Type& B, std::uint32_t j, const PlanarOutline& ob,
-                                            double reach) const {
+                                            double reach, const Table& states) const {
   const RigidBody& ba = A.body->robotBody();
   const RigidBody& bb = B.body->robotBody();
   if (edge_check_ == EdgeCheck::Midpoint) {
@@ -356,6 +379,17 @@ bool RoadmapConflictChecker::motionsCollide(const Type& A, std::uint32_t i, cons
   const double s = ww > 0 ? std::clamp(-(dx * wx + dy * wy) / ww, 0.0, 1.0) : 0.0;
   const double ex = dx + s * wx, ey = dy + s * wy;
   if (ex * ex + ey * ey > reach * reach) return false;
+  // sweptCollide is true when the motions collide at their start or end, which are states of
+  // the table: look them up when the table holds exactly that test (the same poses; for one type
+  // with itself, the pair in the order it was tested).
+  auto statesCollide = [&](std::uint32_t x, std::uint32_t y) {
+    if (x == kNoState || y == kNoState || (&A == &B && y < x)) return false;
+    return Table::contains(states.state_offsets, states.state_hits, x, y);
+  };
+  if (statesCollide(A.from_state[i], B.from_state[j]) ||
+      statesCollide(A.to_state[i], B.to_state[j])) {
+    return true;
+  }
   return sweptCollide(ba, oa, a0, a1, bb, ob, b0, b1);
 }
 

@@ -74,7 +74,8 @@ class RoadmapConflictChecker : public ConflictChecker {
   bool motionsHit(AgentId a, const Place& x, AgentId b, const Place& y) const;
   // The exact test of motion i of A against motion j of B, for the tables.
   bool motionsCollide(const Type& A, std::uint32_t i, const PlanarOutline& oa, const Type& B,
-                      std::uint32_t j, const PlanarOutline& ob, double reach) const;
+                      std::uint32_t j, const PlanarOutline& ob, double reach,
+                      const Table& states) const;
 
   EdgeCheck edge_check_;
   std::vector<std::unique_ptr<Type>> types_;
