@@ -409,6 +409,21 @@ def run_check(args):
             failures.append("playing did not advance the time")
         for f in played:
             compare_frame(f, plan, frame, failures, "playing at %g" % f["t"])
+        # Trails: painted up to the end, none left after going back to the start.
+        painted = b.evaluate("""(() => { const count = () => {
+              const c = document.getElementById('trail-canvas');
+              const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+              let k = 0;
+              for (let i = 3; i < d.length; i += 4) if (d[i]) ++k;
+              return k; };
+            mrmp.seek(mrmp.horizon); const end = count(); mrmp.seek(0);
+            return [end, count()]; })()""")
+        moves = any(s[0][1:3] != s[-1][1:3] for s in plan)
+        if moves and painted[0] == 0:
+            failures.append("no trail painted at the end of the plan")
+        if painted[1] != 0:
+            failures.append("trails left on the canvas after going back to time 0 (%d pixels)" %
+                            painted[1])
         check_conflicts(b, args, failures)
         errors = b.evaluate("mrmp.errors()")
         failures += ["page error: %s" % e for e in errors]

@@ -31,7 +31,7 @@
       cum[i] = cum[i - 1] + Math.hypot(cfg[q] - cfg[p], cfg[q + 1] - cfg[p + 1]);
     }
     return {k: a.k, times, cum, cursor: 0, x: undefined, y: undefined, yaw: undefined,
-            chunks: [], shownChunk: -1, shownLength: -1};
+            trailLength: -1, trailSeg: 0, trailX: 0, trailY: 0};
   });
 
   // The index i of the keyframe segment [times[i], times[i + 1]) holding t (last: m - 1).
@@ -67,44 +67,49 @@
     return [x, y, yaw, tr.cum[i] + s * (tr.cum[i + 1] - tr.cum[i]), i];
   }
 
-  // Trails: each agent's route cut into paths of CHUNK keyframe segments. Paths behind the agent
-  // are drawn whole, those ahead hidden, and only the current one is dashed up to the agent, so
-  // a frame repaints a small area instead of every route.
-  const CHUNK = 16;
-  function buildTrail(tr, colour, layer) {
-    const m = tr.k.length;
-    tr.chunks = [];
-    tr.shownChunk = -1;
-    for (let j = 0; j + 1 < m; j += CHUNK) {
-      const last = Math.min(j + CHUNK, m - 1);
-      let d = '';
-      for (let q = j; q <= last; ++q) {
-        d += (q > j ? 'L' : 'M') + cfg[2 * tr.k[q]] + ' ' + cfg[2 * tr.k[q] + 1];
-      }
-      const len = tr.cum[last] - tr.cum[j];
-      const path = el('path', {d, class: 'trail', stroke: colour,
-                               'stroke-width': D.style.trail}, layer);
-      if (len > 0) path.setAttribute('pathLength', len);
-      path.style.display = 'none';
-      tr.chunks.push({el: path, start: tr.cum[j], len});
+  // Trails are painted on a canvas under the agents, incrementally: each frame strokes only
+  // what every agent moved since the last one, so a frame costs the same however long the
+  // trails are. Going back in time (or zooming) repaints them whole.
+  const canvas = $('trail-canvas');
+  const ctx = canvas.getContext('2d');
+  let trailsOn = $('show-trails').checked;
+  function fitCanvas() {
+    const r = canvas.getBoundingClientRect();
+    const dpr = window.devicePixelRatio || 1;
+    canvas.width = Math.max(1, Math.round(r.width * dpr));
+    canvas.height = Math.max(1, Math.round(r.height * dpr));
+    const m = $('dynamic').getScreenCTM();
+    if (m) {
+      ctx.setTransform(m.a * dpr, m.b * dpr, m.c * dpr, m.d * dpr, (m.e - r.left) * dpr,
+                       (m.f - r.top) * dpr);
     }
+    ctx.lineCap = 'round';
+    ctx.lineJoin = 'round';
+    // At least a pixel and a half wide, so that trails stay visible on large maps.
+    const pixels = m ? Math.hypot(m.a, m.b) : 1;  // CSS pixels per scene unit
+    ctx.lineWidth = Math.max(D.style.trail, 1.5 / Math.max(pixels, 1e-9));
+    for (const tr of tracks) tr.trailLength = -1;  // repaint on the next draw
   }
-  function drawTrail(tr, seg, length) {
-    const c = tr.chunks;
-    if (!c.length) return;
-    const cur = Math.min(Math.floor(seg / CHUNK), c.length - 1);
-    const prev = tr.shownChunk;
-    if (cur !== prev) {
-      for (let j = Math.min(cur, Math.max(prev, 0)); j <= Math.max(cur, prev); ++j) {
-        c[j].el.style.display = j > cur ? 'none' : '';
-        c[j].el.style.strokeDasharray = '';
-      }
-      tr.shownChunk = cur;
+  function paintTrail(tr, colour, p) {
+    if (tr.trailLength < 0) {  // from the start
+      tr.trailLength = 0;
+      tr.trailSeg = 0;
+      tr.trailX = cfg[2 * tr.k[0]];
+      tr.trailY = cfg[2 * tr.k[0] + 1];
     }
-    const k = c[cur];
-    if (length === tr.shownLength && cur === prev) return;  // a wait: nothing changes
-    tr.shownLength = length;
-    k.el.style.strokeDasharray = (length - k.start) + ' ' + (k.len + 1);
+    if (p[3] <= tr.trailLength) return;
+    ctx.strokeStyle = colour;
+    ctx.beginPath();
+    ctx.moveTo(tr.trailX, tr.trailY);
+    for (let q = tr.trailSeg + 1; q <= p[4]; ++q) {
+      ctx.lineTo(cfg[2 * tr.k[q]], cfg[2 * tr.k[q] + 1]);
+    }
+    ctx.lineTo(p[0], p[1]);
+    ctx.stroke();
+    tr.trailLength = p[3];
+    tr.trailSeg = p[4];
+    tr.trailX = p[0];
+    tr.trailY = p[1];
   }
 
   function el(name, attrs, parent) {
@@ -115,14 +120,15 @@
   }
 
   // The drawing.
-  const trailLayer = $('trails'), agentLayer = $('agents'), labelLayer = $('labels');
+  const agentLayer = $('agents'), labelLayer = $('labels');
   const conflictLayer = $('conflicts');
   const agents = [], labels = [];
   const fontSize = D.style.marker * 1.6;
   for (let i = 0; i < n; ++i) {
     const a = D.agents[i], tr = tracks[i], colour = D.colours[i];
-    buildTrail(tr, colour, trailLayer);
     const g = el('g', {class: 'agent', 'data-agent': i}, agentLayer);
+    // A dot of a few pixels under the outline keeps the agent visible on large maps.
+    el('path', {d: 'M0 0h0', class: 'dot', stroke: colour}, g);
     el('polygon', {points: D.footprints[a.fp].points, fill: colour,
                    'stroke-width': D.style.outline}, g);
     el('title', {}, g).textContent = a.name;
@@ -179,10 +185,10 @@
                        : speeds.reduce((b, s) => (Math.abs(s - goal) < Math.abs(b - goal) ? s : b), 1));
 
   const hit = new Uint8Array(n), wasHit = new Uint8Array(n);
-  let trailsOn = $('show-trails').checked;
 
   function draw(t) {
     now = Math.min(Math.max(Number(t) || 0, 0), H);
+    let repaint = false;  // back in time: the trails are painted again from the start
     hit.fill(0);
     for (const c of conflicts) {
       const shown = now >= c.t0 - 0.5 && now <= c.t1 + 0.5;
@@ -209,7 +215,20 @@
         agents[i].classList.toggle('hit', hit[i] === 1);
         wasHit[i] = hit[i];
       }
-      if (trailsOn) drawTrail(tr, p[4], p[3]);
+      if (trailsOn) {
+        if (p[3] < tr.trailLength) repaint = true;
+        else if (!repaint) paintTrail(tr, D.colours[i], p);
+      }
+    }
+    if (repaint) {
+      ctx.save();
+      ctx.setTransform(1, 0, 0, 1, 0, 0);
+      ctx.clearRect(0, 0, canvas.width, canvas.height);
+      ctx.restore();
+      for (let i = 0; i < n; ++i) {
+        tracks[i].trailLength = -1;
+        paintTrail(tracks[i], D.colours[i], pose(tracks[i], now));
+      }
     }
     slider.value = now;
     timeLabel.textContent = 't = ' + now.toFixed(2) + ' / ' + H;
@@ -257,7 +276,8 @@
   });
   $('show-trails').addEventListener('change', (e) => {
     trailsOn = e.target.checked;
-    trailLayer.style.display = trailsOn ? '' : 'none';
+    canvas.style.display = trailsOn ? '' : 'none';
+    if (trailsOn) fitCanvas();
     draw(now);
   });
   $('show-roadmap').addEventListener('change', (e) => {
@@ -285,6 +305,8 @@
   const setBox = (b) => {
     box = b;
     for (const v of views) v.setAttribute('viewBox', b.join(' '));
+    fitCanvas();
+    draw(now);
   };
   const stage = $('stage');
   stage.addEventListener('wheel', (e) => {
@@ -337,7 +359,12 @@
     list.appendChild(li);
   }
 
+  fitCanvas();
   draw(0);
+  new ResizeObserver(() => {
+    fitCanvas();
+    draw(now);
+  }).observe(stage);
   requestAnimationFrame(tick);
 
   // The test API.

@@ -48,12 +48,13 @@ header h1 { font-size: 16px; display: inline; margin: 0 12px 0 0; }
 main { display: flex; flex-wrap: wrap; gap: 12px; padding: 0 14px 14px; align-items: flex-start; }
 #stage { position: relative; flex: 0 1 auto; background: #fff; border: 1px solid #c8ced9;
          cursor: grab; }
-#stage svg { position: absolute; left: 0; top: 0; width: 100%; height: 100%; }
+#stage svg, #stage canvas { position: absolute; left: 0; top: 0; width: 100%; height: 100%; }
+#trail-canvas { opacity: 0.45; pointer-events: none; will-change: transform; }
 #dynamic { pointer-events: none; will-change: transform; }
 #dynamic .agent { pointer-events: visiblePainted; }
 .obstacles { fill: #3b4252; }
-.trail { fill: none; stroke-opacity: 0.45; stroke-linecap: round; stroke-linejoin: round; }
 .agent polygon { fill-opacity: 0.85; stroke: #1b1f27; }
+.agent .dot { fill: none; stroke-width: 5px; stroke-linecap: round; vector-effect: non-scaling-stroke; }
 .agent.hit polygon { stroke: #e00000; stroke-width: 3px; vector-effect: non-scaling-stroke; }
 .conflict { fill: #ff0000; fill-opacity: 0.15; stroke: #e00000; }
 .label { fill: #1b1f27; text-anchor: middle; dominant-baseline: central; pointer-events: none;
@@ -189,8 +190,9 @@ void writeHtmlAnimation(std::ostream& out, const Scene& scene, const HtmlOptions
   writeObstacles(out, scene.obstacles);
   writeRoadmaps(out, scene, style, true, o.max_vertex_dots);
   writeStartsAndGoals(out, scene, style);
-  out << "</svg>\n<svg id=\"dynamic\" xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"" << view_box
-      << "\"><g id=\"trails\"></g><g id=\"agents\"></g><g id=\"labels\"></g>"
+  out << "</svg>\n<canvas id=\"trail-canvas\"></canvas>\n"
+      << "<svg id=\"dynamic\" xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"" << view_box
+      << "\"><g id=\"agents\"></g><g id=\"labels\"></g>"
       << "<g id=\"conflicts\"></g></svg>\n</div>\n";
   out << "<div id=\"side\"><h2>Conflicts</h2><ol id=\"conflict-list\"></ol>";
   for (const RoadmapDrawing& r : scene.roadmaps) {

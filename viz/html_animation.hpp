@@ -20,12 +20,13 @@ struct HtmlOptions {
 /// Writes an HTML page that animates `scene`, needing no network and no other file: the static
 /// layers as inline SVG (obstacles, roadmaps, starts and goals), the plan as compact JSON (one
 /// shared configuration table, per agent its keyframes' configuration indices and time steps)
-/// and a script that draws the agents' outlines to scale, one colour each, with trails, agent
-/// ids on hover, and every conflict ringed in red while it happens (showsConflict), listed and
-/// marked on the time line. Controls: play/pause, step, speed, a time slider, layers on and
-/// off; wheel to zoom, drag to pan. Scripts can drive it through `window.mrmp` (seek, play,
-/// drawn, conflicts, errors, benchmark; see viz/animation.js); script errors are collected in
-/// `window.mrmpErrors` and shown on the page.
+/// and a script that draws the agents' outlines to scale (with a dot of a few pixels under each,
+/// so that agents stay visible on large maps), one colour each, agent ids on hover, trails
+/// (painted incrementally on a canvas: a frame costs the same however long they are), and every
+/// conflict ringed in red while it happens (showsConflict), listed and marked on the time line.
+/// Controls: play/pause, step, speed, a time slider, layers on and off; wheel to zoom, drag to pan.
+/// Scripts can drive it through `window.mrmp` (seek, play, drawn, conflicts, errors, benchmark; see
+/// viz/animation.js); script errors are collected in `window.mrmpErrors` and shown on the page.
 void writeHtmlAnimation(std::ostream& out, const Scene& scene, const HtmlOptions& options = {});
 
 }  // namespace mrmp::viz
