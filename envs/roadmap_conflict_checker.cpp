@@ -1,4 +1,4 @@
-#include "envs/roadmap_conflict_checker.hpp"
+#include "mrmp/envs/roadmap_conflict_checker.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -12,7 +12,7 @@
 #include <unordered_map>
 #include <utility>
 
-#include "geometry/swept.hpp"
+#include "mrmp/geometry/swept.hpp"
 #include "mrmp/error.hpp"
 
 namespace mrmp {

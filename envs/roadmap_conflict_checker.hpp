@@ -6,12 +6,12 @@
 #include <memory>
 #include <vector>
 
-#include "envs/robot_body.hpp"
+#include "mrmp/envs/robot_body.hpp"
 #include "mrmp/conflict_checker.hpp"
 #include "mrmp/geometric_model.hpp"
 #include "mrmp/instance.hpp"
 #include "mrmp/termination.hpp"
-#include "roadmaps/build_budget.hpp"
+#include "mrmp/roadmaps/build_budget.hpp"
 
 namespace mrmp {
 

@@ -8,8 +8,8 @@
 #include <string>
 #include <utility>
 
-#include "envs/movingai.hpp"
-#include "envs/problem.hpp"
+#include "mrmp/envs/movingai.hpp"
+#include "mrmp/envs/problem.hpp"
 #include "fuzz_support.hpp"
 
 namespace {

@@ -1,4 +1,4 @@
-#include "geometry/swept.hpp"
+#include "mrmp/geometry/swept.hpp"
 
 #include <algorithm>
 #include <array>
@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "geometry/detail/fcl_data.hpp"
+#include "mrmp/geometry/detail/fcl_data.hpp"
 
 namespace mrmp {
 namespace {

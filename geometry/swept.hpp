@@ -12,9 +12,9 @@
 
 #include <vector>
 
-#include "geometry/obstacle_set.hpp"
-#include "geometry/pose2.hpp"
-#include "geometry/rigid_body.hpp"
+#include "mrmp/geometry/obstacle_set.hpp"
+#include "mrmp/geometry/pose2.hpp"
+#include "mrmp/geometry/rigid_body.hpp"
 
 namespace mrmp {
 

@@ -1,4 +1,4 @@
-#include "envs/problem.hpp"
+#include "mrmp/envs/problem.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -7,12 +7,12 @@
 #include <filesystem>
 #include <fstream>
 
-#include "envs/movingai.hpp"
-#include "envs/problem_file.hpp"
+#include "mrmp/envs/movingai.hpp"
+#include "mrmp/envs/problem_file.hpp"
 #include "mrmp/error.hpp"
 #include "mrmp/validate.hpp"
-#include "roadmaps/hybrid_grid_roadmap.hpp"
-#include "solvers/solver_registry.hpp"
+#include "mrmp/roadmaps/hybrid_grid_roadmap.hpp"
+#include "mrmp/solvers/solver_registry.hpp"
 #include "test_support.hpp"
 
 namespace mrmp {

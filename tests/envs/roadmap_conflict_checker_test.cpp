@@ -1,4 +1,4 @@
-#include "envs/roadmap_conflict_checker.hpp"
+#include "mrmp/envs/roadmap_conflict_checker.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,13 +7,13 @@
 #include <set>
 #include <tuple>
 
-#include "envs/fcl_geometric_model.hpp"
-#include "envs/lattice_conflict_checker.hpp"
-#include "envs/workspace.hpp"
-#include "geometry/swept.hpp"
+#include "mrmp/envs/fcl_geometric_model.hpp"
+#include "mrmp/envs/lattice_conflict_checker.hpp"
+#include "mrmp/envs/workspace.hpp"
+#include "mrmp/geometry/swept.hpp"
 #include "mrmp/error.hpp"
 #include "mrmp/validate.hpp"
-#include "roadmaps/hybrid_grid_roadmap.hpp"
+#include "mrmp/roadmaps/hybrid_grid_roadmap.hpp"
 
 namespace mrmp {
 namespace {
