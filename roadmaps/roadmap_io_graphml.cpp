@@ -7,7 +7,6 @@
 #include <cmath>
 #include <cstdint>
 #include <fstream>
-#include <iterator>
 #include <limits>
 #include <map>
 #include <optional>
@@ -93,9 +92,10 @@ class XmlReader {
   }
 
   void advance(std::size_t n) {
-    for (std::size_t k = 0; k < n && i_ < s_.size(); ++k, ++i_) {
-      if (s_[i_] == '\n') ++line_;
-    }
+    const std::size_t end = std::min(s_.size(), i_ + n);
+    line_ +=
+        int(std::count(s_.begin() + std::ptrdiff_t(i_), s_.begin() + std::ptrdiff_t(end), '\n'));
+    i_ = end;
   }
 
   void skipPast(std::string_view end, int line, const char* what) {
@@ -124,6 +124,7 @@ class XmlReader {
   }
 
   std::string decode(std::string_view raw, int line) const {
+    if (raw.find('&') == std::string_view::npos) return std::string(raw);
     std::string out;
     out.reserve(raw.size());
     for (std::size_t k = 0; k < raw.size(); ++k) {
@@ -228,23 +229,69 @@ class XmlReader {
   std::string pending_name_;
 };
 
+/// `text` as a finite double; a ParseError at `line` naming what(), built only on error.
+template <class What>
+double realValue(const std::string& path, const std::string& text, int line, const What& what) {
+  double out = 0;
+  const char* end = text.data() + text.size();
+  const auto r = std::from_chars(text.data(), end, out);
+  if (text.empty() || r.ec != std::errc() || r.ptr != end || !std::isfinite(out)) {
+    throw ParseError(path, line, std::string(what()) + ": '" + text + "' is not a finite number");
+  }
+  return out;
+}
+
+/// `text` as an integer in [lo, hi]; a ParseError at `line` naming what() otherwise.
+template <class What>
+std::int64_t intValue(const std::string& path, const std::string& text, int line, const What& what,
+                      std::int64_t lo, std::int64_t hi) {
+  std::int64_t out = 0;
+  const char* end = text.data() + text.size();
+  const auto r = std::from_chars(text.data(), end, out);
+  if (text.empty() || r.ec != std::errc() || r.ptr != end) {
+    throw ParseError(path, line, std::string(what()) + ": '" + text + "' is not an integer");
+  }
+  if (out < lo || out > hi) {
+    throw ParseError(path, line,
+                     std::string(what()) + " " + text + " out of range [" + std::to_string(lo) +
+                         ", " + std::to_string(hi) + "]");
+  }
+  return out;
+}
+
+/// A fixed name for realValue and intValue.
+struct Named {
+  const char* name;
+  const char* operator()() const { return name; }
+};
+
 /// A declared <key>: what a <data key="..."> holds.
 struct KeySpec {
   std::string name;    ///< attr.name (the id when absent)
   std::string domain;  ///< for= (node, edge, graph, all)
   std::optional<std::string> default_value;
+  bool known = false;  ///< one of the names a roadmap reads
 };
 
+/// The node fields a roadmap reads, by attr.name.
+const char* const kNodeFields[] = {"x", "y", "yaw", "ix", "iy"};
+constexpr int kNodeFieldCount = 5;
+
+/// A node, its values parsed as they are read (large roadmaps have millions).
 struct NodeData {
   std::string id;
   int line = 0;
-  std::map<std::string, std::pair<std::string, int>> values;  ///< attr.name -> (text, line)
+  double coord[3] = {0, 0, 0};       ///< x, y, yaw
+  std::int64_t lattice[2] = {0, 0};  ///< ix, iy
+  int field_line[kNodeFieldCount] = {0, 0, 0, 0, 0};
+  unsigned set = 0;  ///< bit i: field kNodeFields[i] given
 };
 
 struct EdgeData {
   std::string source, target;
   int line = 0;
-  std::map<std::string, std::pair<std::string, int>> values;
+  std::int64_t duration = 1;
+  bool has_duration = false;
 };
 
 /// Reads the GraphML element tree into keys, graph data, nodes and edges.
@@ -271,6 +318,19 @@ class GraphMlParser {
       }
     }
     if (!graph_seen) xml_.fail(0, "no <graph> element");
+  }
+
+  /// Sets field `i` of `n` from `text` (a ParseError at `line` when it is not a number).
+  void setNodeField(NodeData& n, int i, const std::string& text, int line) const {
+    const auto what = [&] { return "node \"" + n.id + "\" " + kNodeFields[i]; };
+    if (i < 3) {
+      n.coord[i] = realValue(path_, text, line, what);
+    } else {
+      n.lattice[i - 3] =
+          intValue(path_, text, line, what, 0, std::numeric_limits<std::int32_t>::max());
+    }
+    n.field_line[i] = line;
+    n.set |= 1u << i;
   }
 
   std::map<std::string, std::pair<std::string, int>> graph_values;
@@ -342,19 +402,21 @@ class GraphMlParser {
     if (k.default_value && (k.domain == "edge" || k.domain == "all")) {
       edge_defaults[k.name] = *k.default_value;
     }
+    k.known = known(k.name);
     keys_[id] = std::move(k);
   }
 
-  /// A <data> child: its value under the key's attr.name.
-  void data(const XmlToken& t, std::map<std::string, std::pair<std::string, int>>& into) {
-    const std::string id = required(t, "key");
-    const auto k = keys_.find(id);
-    if (k == keys_.end()) xml_.fail(t.line, "<data key=\"" + id + "\"> names no declared <key>");
-    if (!known(k->second.name)) {
+  /// A <data> child: the key's attr.name and the value, or nothing for data a roadmap ignores.
+  std::optional<std::pair<const std::string*, std::string>> data(const XmlToken& t) {
+    const std::string* id = t.attribute("key");
+    if (id == nullptr) xml_.fail(t.line, "<data> without key=");
+    const auto k = keys_.find(*id);
+    if (k == keys_.end()) xml_.fail(t.line, "<data key=\"" + *id + "\"> names no declared <key>");
+    if (!k->second.known) {
       skip(t);  // other tools' data (labels, styles): not part of a roadmap
-      return;
+      return std::nullopt;
     }
-    into[k->second.name] = {textOf(t), t.line};
+    return std::make_pair(&k->second.name, textOf(t));
   }
 
   static bool known(const std::string& name) {
@@ -381,17 +443,30 @@ class GraphMlParser {
     }
     for (XmlToken c = element(); c.kind != XmlToken::Kind::End; c = element()) {
       if (c.name == "data") {
-        data(c, graph_values);
+        if (auto d = data(c)) graph_values[*d->first] = {d->second, c.line};
       } else if (c.name == "node") {
-        NodeData n{required(c, "id"), c.line, {}};
-        children(c, n.values);
+        NodeData n;
+        n.id = required(c, "id");
+        n.line = c.line;
+        children(c, [&](const std::string& name, const std::string& text, int line) {
+          for (int i = 0; i < kNodeFieldCount; ++i) {
+            if (name == kNodeFields[i]) setNodeField(n, i, text, line);
+          }
+        });
         nodes.push_back(std::move(n));
       } else if (c.name == "edge") {
         if (const std::string* d = c.attribute("directed"); d && *d == "true") {
           xml_.fail(c.line, "a directed edge: roadmap edges go both ways");
         }
-        EdgeData e{required(c, "source"), required(c, "target"), c.line, {}};
-        children(c, e.values);
+        EdgeData e;
+        e.source = required(c, "source");
+        e.target = required(c, "target");
+        e.line = c.line;
+        children(c, [&](const std::string& name, const std::string& text, int line) {
+          if (name != "duration") return;
+          e.duration = intValue(path_, text, line, Named{"edge duration"}, 1, 65535);
+          e.has_duration = true;
+        });
         edges.push_back(std::move(e));
       } else {
         skip(c);
@@ -399,11 +474,12 @@ class GraphMlParser {
     }
   }
 
-  void children(const XmlToken& parent,
-                std::map<std::string, std::pair<std::string, int>>& values) {
+  /// Hands every <data> child of `parent` to `take(name, text, line)`.
+  template <class Take>
+  void children(const XmlToken& parent, const Take& take) {
     for (XmlToken c = element(); c.kind != XmlToken::Kind::End; c = element()) {
       if (c.name == "data") {
-        data(c, values);
+        if (auto d = data(c)) take(*d->first, d->second, c.line);
       } else if (c.name == "graph") {
         xml_.fail(c.line, "a graph nested in <" + parent.name + ">: not a roadmap");
       } else {
@@ -414,41 +490,16 @@ class GraphMlParser {
 
   std::string path_;
   XmlReader xml_;
-  std::map<std::string, KeySpec> keys_;
+  std::unordered_map<std::string, KeySpec> keys_;
 };
 
-double realValue(const std::string& path, const std::pair<std::string, int>& v,
-                 const std::string& what) {
-  double out = 0;
-  const char* end = v.first.data() + v.first.size();
-  const auto r = std::from_chars(v.first.data(), end, out);
-  if (v.first.empty() || r.ec != std::errc() || r.ptr != end || !std::isfinite(out)) {
-    throw ParseError(path, v.second, what + ": '" + v.first + "' is not a finite number");
-  }
-  return out;
-}
-
-std::int64_t intValue(const std::string& path, const std::pair<std::string, int>& v,
-                      const std::string& what, std::int64_t lo, std::int64_t hi) {
-  std::int64_t out = 0;
-  const char* end = v.first.data() + v.first.size();
-  const auto r = std::from_chars(v.first.data(), end, out);
-  if (v.first.empty() || r.ec != std::errc() || r.ptr != end) {
-    throw ParseError(path, v.second, what + ": '" + v.first + "' is not an integer");
-  }
-  if (out < lo || out > hi) {
-    throw ParseError(path, v.second,
-                     what + " " + v.first + " out of range [" + std::to_string(lo) + ", " +
-                         std::to_string(hi) + "]");
-  }
-  return out;
-}
-
 std::string readAll(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) throw ParseError(path, 0, "cannot open file");
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw ParseError(path, 0, "read error");
+  const std::streamoff size = in.tellg();
+  std::string text(size > 0 ? std::size_t(size) : 0, '\0');
+  in.seekg(0);
+  if (size > 0 && !in.read(text.data(), size)) throw ParseError(path, 0, "read error");
   return text;
 }
 
@@ -474,7 +525,7 @@ Roadmap loadGraphMl(const std::string& path) {
     }
   } else {
     for (const NodeData& n : g.nodes) {
-      if (n.values.count("yaw") || g.node_defaults.count("yaw")) space = ConfigSpace::SE2;
+      if ((n.set & 4u) || g.node_defaults.count("yaw")) space = ConfigSpace::SE2;
     }
   }
   RoadmapBuilder builder(space);
@@ -494,11 +545,16 @@ Roadmap loadGraphMl(const std::string& path) {
   if (lattice) {
     const auto& v = g.graph_values;
     const std::int64_t kMax = std::numeric_limits<std::int32_t>::max();
-    info.width = int(intValue(path, v.at("lattice_width"), "lattice_width", 1, kMax));
-    info.height = int(intValue(path, v.at("lattice_height"), "lattice_height", 1, kMax));
-    info.origin_x = realValue(path, v.at("lattice_origin_x"), "lattice_origin_x");
-    info.origin_y = realValue(path, v.at("lattice_origin_y"), "lattice_origin_y");
-    info.spacing = realValue(path, v.at("lattice_spacing"), "lattice_spacing");
+    info.width = int(intValue(path, v.at("lattice_width").first, v.at("lattice_width").second,
+                              Named{"lattice_width"}, 1, kMax));
+    info.height = int(intValue(path, v.at("lattice_height").first, v.at("lattice_height").second,
+                               Named{"lattice_height"}, 1, kMax));
+    info.origin_x = realValue(path, v.at("lattice_origin_x").first, v.at("lattice_origin_x").second,
+                              Named{"lattice_origin_x"});
+    info.origin_y = realValue(path, v.at("lattice_origin_y").first, v.at("lattice_origin_y").second,
+                              Named{"lattice_origin_y"});
+    info.spacing = realValue(path, v.at("lattice_spacing").first, v.at("lattice_spacing").second,
+                             Named{"lattice_spacing"});
     if (!(info.spacing > 0)) {
       throw ParseError(path, v.at("lattice_spacing").second, "lattice_spacing must be positive");
     }
@@ -512,37 +568,41 @@ Roadmap loadGraphMl(const std::string& path) {
   index.reserve(g.nodes.size());
   const int dim = configDimension(space);
   std::int64_t last_x = -1, last_y = -1;
-  for (const NodeData& n : g.nodes) {
+  for (NodeData& n : g.nodes) {
     if (!index.emplace(n.id, VertexId(index.size())).second) {
       throw ParseError(path, n.line, "a second node with id \"" + n.id + "\"");
     }
-    const auto value = [&](const char* name) -> std::pair<std::string, int> {
-      if (const auto it = n.values.find(name); it != n.values.end()) return it->second;
-      if (const auto d = g.node_defaults.find(name); d != g.node_defaults.end()) {
-        return {d->second, n.line};
+    for (int f = 0; f < kNodeFieldCount; ++f) {
+      const bool wanted = f < dim || (lattice && f >= 3);
+      if (!wanted || (n.set & (1u << f))) continue;
+      const auto d = g.node_defaults.find(kNodeFields[f]);
+      if (d == g.node_defaults.end()) {
+        throw ParseError(path, n.line, "node \"" + n.id + "\" has no " + kNodeFields[f]);
       }
-      throw ParseError(path, n.line, "node \"" + n.id + "\" has no " + name);
-    };
-    double config[3] = {0, 0, 0};
-    const char* const kCoords[] = {"x", "y", "yaw"};
-    for (int i = 0; i < dim; ++i) {
-      config[i] = realValue(path, value(kCoords[i]), "node \"" + n.id + "\" " + kCoords[i]);
+      g.setNodeField(n, f, d->second, n.line);
     }
     if (!lattice) {
-      builder.addVertex(config);
+      builder.addVertex(n.coord);
       continue;
     }
-    const std::int64_t ix =
-        intValue(path, value("ix"), "node \"" + n.id + "\" ix", 0, info.width - 1);
-    const std::int64_t iy =
-        intValue(path, value("iy"), "node \"" + n.id + "\" iy", 0, info.height - 1);
+    const std::int64_t ix = n.lattice[0], iy = n.lattice[1];
+    if (ix >= info.width) {
+      throw ParseError(path, n.field_line[3],
+                       "node \"" + n.id + "\" ix " + std::to_string(ix) + " out of range [0, " +
+                           std::to_string(info.width - 1) + "]");
+    }
+    if (iy >= info.height) {
+      throw ParseError(path, n.field_line[4],
+                       "node \"" + n.id + "\" iy " + std::to_string(iy) + " out of range [0, " +
+                           std::to_string(info.height - 1) + "]");
+    }
     if (iy < last_y || (iy == last_y && ix <= last_x)) {
       throw ParseError(path, n.line,
                        "lattice nodes must come in row-major order (iy, then ix) without repeats");
     }
     last_x = ix;
     last_y = iy;
-    builder.addLatticeVertex(std::int32_t(ix), std::int32_t(iy), config);
+    builder.addLatticeVertex(std::int32_t(ix), std::int32_t(iy), n.coord);
   }
 
   std::unordered_set<std::uint64_t> seen;
@@ -557,19 +617,18 @@ Roadmap loadGraphMl(const std::string& path) {
     const VertexId u = endpoint(e.source);
     const VertexId v = endpoint(e.target);
     if (u == v) throw ParseError(path, e.line, "self-loop at node \"" + e.source + "\"");
-    std::pair<std::string, int> d{"1", e.line};
-    if (const auto it = e.values.find("duration"); it != e.values.end()) {
-      d = it->second;
-    } else if (const auto def = g.edge_defaults.find("duration"); def != g.edge_defaults.end()) {
-      d.first = def->second;
+    std::int64_t duration = e.duration;
+    if (!e.has_duration) {
+      if (const auto def = g.edge_defaults.find("duration"); def != g.edge_defaults.end()) {
+        duration = intValue(path, def->second, e.line, Named{"edge duration"}, 1, 65535);
+      }
     }
-    const auto duration = Timestep(intValue(path, d, "edge duration", 1, 65535));
     const std::uint64_t key = (std::uint64_t(std::min(u, v)) << 32) | std::max(u, v);
     if (!seen.insert(key).second) {
       throw ParseError(path, e.line,
                        "a second edge between \"" + e.source + "\" and \"" + e.target + "\"");
     }
-    builder.addEdge(u, v, duration);
+    builder.addEdge(u, v, Timestep(duration));
   }
   try {
     return std::move(builder).build();
