@@ -12,6 +12,7 @@
 #include "cli/problem_options.hpp"
 #include "mrmp/envs/movingai.hpp"
 #include "mrmp/envs/plan_io.hpp"
+#include "mrmp/envs/problem_file.hpp"
 #include "mrmp/error.hpp"
 #include "mrmp/viz/html_animation.hpp"
 #include "mrmp/viz/scene_builder.hpp"
@@ -71,8 +72,24 @@ viz::Scene roadmapScene(const RenderOptions& o) {
   if (given(o.time_option)) throw InputError("--time needs a plan (not --roadmap-only)");
   viz::SceneInput input;
   if (!o.problem.problem.empty()) {
-    const Problem problem = loadProblem(o.problem);
-    input = viz::sceneInput(*problem.setting);
+    // The roadmaps only: the setting, without the conflict tables a whole problem builds.
+    for (const CLI::Option* option :
+         {g.map_option, g.scen_option, g.agents_option, g.resolution_option, g.footprint_option}) {
+      if (given(option)) {
+        throw InputError(option->get_name() +
+                         " does not apply to --problem (the problem file "
+                         "decides it)");
+      }
+    }
+    std::shared_ptr<const ProblemSetting> setting;
+    try {
+      BuildOptions build;
+      build.budget = BuildBudget::forVertices(g.max_vertices);
+      setting = buildSetting(parseProblemFile(o.problem.problem), build);
+    } catch (const BudgetError& e) {
+      throw InputError(budgetMessage(e));
+    }
+    input = viz::sceneInput(*setting);
     input.max_roadmap_edges = kMaxDrawnEdges;
     return viz::buildScene(input);
   }

@@ -84,6 +84,21 @@ TEST_F(RenderCli, DrawsARoadmapWithoutAPlan) {
   EXPECT_EQ(svg.find("class=\"agent\""), std::string::npos);
 }
 
+TEST_F(RenderCli, DrawsTheRoadmapsOfAProblemFile) {
+  const std::string problem =
+      "'" + (std::filesystem::path(MRMP_SOURCE_DIR) / "examples/problems/warehouse.yaml").string() +
+      "'";
+  ASSERT_EQ(run("render --problem " + problem + " --roadmap-only --svg '" + path("w.svg") + "'"), 0)
+      << err();
+  EXPECT_NE(out().find("3 roadmaps, "), std::string::npos) << out();
+  const std::string svg = slurp(path("w.svg"));
+  EXPECT_NE(svg.find("<title>car: "), std::string::npos);
+  EXPECT_NE(svg.find("id=\"obstacles\" class=\"obstacles\"><path d=\"M"), std::string::npos);
+  EXPECT_EQ(
+      run("render --problem " + problem + " -r 2 --roadmap-only --svg '" + path("w.svg") + "'"), 2);
+  expectOneLineError(err(), "--resolution does not apply to --problem");
+}
+
 TEST_F(RenderCli, PlansThatDoNotFitAreOneLineErrors) {
   const std::string plan = path("plan.json");
   const std::string render =
