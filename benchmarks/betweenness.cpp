@@ -15,6 +15,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <string>
@@ -31,6 +32,28 @@ namespace {
 
 double seconds(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// CPU seconds of the whole process (all threads) so far.
+double cpuSeconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+// The BC of `rm` with its wall and CPU time (the CPU time tells what the wall time would be on
+// idle cores when the machine is shared).
+struct Timed {
+  mrmp::BetweennessResult bc;
+  double cpu = 0;
+};
+
+Timed timedBetweenness(const mrmp::Roadmap& rm, const mrmp::BetweennessParams& p) {
+  const double c0 = cpuSeconds();
+  Timed t{mrmp::betweenness(rm, p), 0.0};
+  t.cpu = cpuSeconds() - c0;
+  return t;
 }
 
 double peakMiB() {
@@ -101,40 +124,58 @@ int main(int argc, char** argv) {
 
   bool all_ok = true;
   try {
+    std::string load;
+    std::getline(std::ifstream("/proc/loadavg"), load);
     std::cout << std::fixed << std::setprecision(3) << "threads " << threads << ", maps " << maps
-              << "\n";
+              << ", load average " << load << "\n"
+              << "(cpu: CPU seconds of all threads; on idle cores the wall time is about cpu / "
+              << threads << ")\n";
+    auto line = [&](const char* what, const std::string& name, const std::string& detail,
+                    const Timed& t) {
+      std::cout << std::left << std::setw(8) << what << std::setw(16) << name << std::right << ' '
+                << detail << "  wall " << t.bc.seconds << " s, cpu " << t.cpu << " s";
+    };
     double build_s = 0;
     for (const char* name :
          {"random-64-64-10", "random-64-64-20", "room-64-64-8", "room-64-64-16"}) {
       const fs::path file = maps / (std::string(name) + ".map");
       if (!fs::exists(file)) continue;
       const auto g = build(mrmp::loadMovingAiMap(file.string()), 1, &build_s);
-      const auto r = mrmp::betweenness(*g.roadmap, {threads, 0, seed});
-      std::cout << "exact   " << std::left << std::setw(16) << name << std::right
-                << " r=1 vertices " << std::setw(7) << g.roadmap->numVertices() << "  " << r.seconds
-                << " s (target < 1 s)";
-      all_ok &= verdict(r.seconds < 1.0);
+      const Timed r = timedBetweenness(*g.roadmap, {threads, 0, seed});
+      line("exact", name, "r=1, " + std::to_string(g.roadmap->numVertices()) + " vertices", r);
+      std::cout << " (target < 1 s)";
+      all_ok &= verdict(r.bc.seconds < 1.0);
     }
 
     const mrmp::GridMap map = mrmp::loadMovingAiMap((maps / (city + ".map")).string());
     const auto g1 = build(map, 1, &build_s);
-    const auto exact = mrmp::betweenness(*g1.roadmap, {threads, 0, seed});
-    std::cout << "exact   " << std::left << std::setw(16) << city << std::right << " r=1 vertices "
-              << std::setw(7) << g1.roadmap->numVertices() << "  " << exact.seconds
-              << " s (target < 60 s)";
+    const Timed exact_t = timedBetweenness(*g1.roadmap, {threads, 0, seed});
+    const mrmp::BetweennessResult& exact = exact_t.bc;
+    line("exact", city, "r=1, " + std::to_string(g1.roadmap->numVertices()) + " vertices", exact_t);
+    std::cout << " (target < 60 s)";
     all_ok &= verdict(exact.seconds < 60.0);
 
-    const auto sampled1 = mrmp::betweenness(*g1.roadmap, {threads, samples, seed});
-    const double rho1 = mrmp::spearmanCorrelation(sampled1.raw, exact.raw);
-    std::cout << "sampled " << std::left << std::setw(16) << city << std::right << " r=1 pivots "
-              << samples << "  " << sampled1.seconds << " s, Spearman vs exact r=1 " << rho1
-              << "\n";
+    for (mrmp::SampleScaling scaling :
+         {mrmp::SampleScaling::Linear, mrmp::SampleScaling::Uniform}) {
+      mrmp::BetweennessParams p{threads, samples, seed};
+      p.scaling = scaling;
+      const Timed t = timedBetweenness(*g1.roadmap, p);
+      line("sampled", city,
+           std::string("r=1, ") + std::to_string(samples) + " pivots, " +
+               (scaling == mrmp::SampleScaling::Linear ? "linear " : "uniform") + " scaling",
+           t);
+      std::cout << ", Spearman vs exact r=1 " << mrmp::spearmanCorrelation(t.bc.raw, exact.raw)
+                << "\n";
+    }
 
     const auto g4 = build(map, 4, &build_s);
-    const auto sampled4 = mrmp::betweenness(*g4.roadmap, {threads, samples, seed});
-    std::cout << "sampled " << std::left << std::setw(16) << city << std::right << " r=4 vertices "
-              << g4.roadmap->numVertices() << " pivots " << samples << "  " << sampled4.seconds
-              << " s (roadmap built in " << build_s << " s; target < 30 s)";
+    const Timed sampled4_t = timedBetweenness(*g4.roadmap, {threads, samples, seed});
+    const mrmp::BetweennessResult& sampled4 = sampled4_t.bc;
+    line("sampled", city,
+         "r=4, " + std::to_string(g4.roadmap->numVertices()) + " vertices, " +
+             std::to_string(samples) + " pivots",
+         sampled4_t);
+    std::cout << " (roadmap built in " << build_s << " s; target < 30 s)";
     all_ok &= verdict(sampled4.seconds < 30.0);
 
     // Cells whose centre is a vertex at both resolutions.
