@@ -322,6 +322,11 @@ void printText(const Subject& s, const TopologyReport& rep, const BetweennessRes
   for (const std::string& line : rep.evidence) o << "  " << line << "\n";
 }
 
+bool endsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
 int run(const TopologyOptions& o, bool resolution_given, bool footprint_given) {
   if (o.map.empty() == o.problem.empty()) {
     throw InputError("topology: give --map FILE or --problem FILE (one of them)");
@@ -330,6 +335,9 @@ int run(const TopologyOptions& o, bool resolution_given, bool footprint_given) {
     throw InputError(std::string("topology: ") +
                      (resolution_given ? "--resolution" : "--footprint") +
                      " is for --map; a problem file names its roadmap");
+  }
+  if (!o.image.empty() && !endsWith(o.image, ".svg")) {
+    throw InputError("topology: --image writes SVG: give a FILE.svg (got " + o.image + ")");
   }
   const Subject s = o.map.empty() ? fromProblem(o) : fromMap(o);
   TopologyParams params;

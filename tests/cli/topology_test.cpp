@@ -151,6 +151,7 @@ TEST_F(TopologyCli, BadInputIsOneLineAndExitCode2) {
   expectBadInput("topology" + map + " --image '" + path("no/such/dir/h.svg") + "'",
                  "h.svg: cannot write");
   expectBadInput("topology --problem " + data("open-4x4.map"), "open-4x4.map");
+  expectBadInput("topology" + map + " --image '" + path("h.png") + "'", "FILE.svg");
 }
 
 }  // namespace
