@@ -2,3 +2,4 @@
 mrmp_add_test(analysis_betweenness_test SOURCES betweenness_test.cpp
               LIBS mrmp::analysis mrmp::envs Boost::boost)
 mrmp_add_test(analysis_topology_test SOURCES topology_test.cpp LIBS mrmp::analysis mrmp::envs)
+mrmp_add_test(analysis_advice_test SOURCES advice_test.cpp LIBS mrmp::analysis)
