@@ -6,7 +6,9 @@
 
 #include "cli/commands.hpp"
 #include "cli/number_checks.hpp"
+#include "mrmp/error.hpp"
 #include "mrmp/experiments/report.hpp"
+#include "mrmp/experiments/report_data.hpp"
 #include "mrmp/experiments/report_ompl_log.hpp"
 
 namespace mrmp::cli {
@@ -16,6 +18,7 @@ struct ReportCliOptions {
   ReportOptions report;
   std::string format = "html";
   bool pdf = true;
+  std::string scenarios;
 };
 
 int run(const ReportCliOptions& o) {
@@ -26,6 +29,13 @@ int run(const ReportCliOptions& o) {
   }
   ReportOptions options = o.report;
   if (!o.pdf) options.pdf_converter.clear();
+  if (!o.scenarios.empty()) {
+    try {
+      options.scenarios = parseScenarioSet(o.scenarios);
+    } catch (const InputError& e) {
+      throw InputError(std::string("--") + e.what());
+    }
+  }
   const ReportOutcome out = writeReport(options);
   std::cout << "report: " << out.summary_rows << " summary rows, " << out.figures << " figures, "
             << out.pdfs << " PDFs\n";
@@ -57,6 +67,9 @@ Command addReportCommand(CLI::App& app) {
                   "Figure width in inches (3.5: a paper column; fonts stay 8 pt and up)")
       ->check(numberIn(1.0, 20.0))
       ->capture_default_str();
+  sub->add_option("--scenarios", o->scenarios,
+                  "Scenario ids of every Table II cell, e.g. 1-25 (the study's); a scenario "
+                  "without a solved row counts 0 (default: the scenarios of each map's rows)");
   sub->add_flag("--titles", o->report.titles, "Draw titles into the figures (default: captions)");
   sub->add_flag("!--no-pdf", o->pdf,
                 "Skip the PDFs (made with rsvg-convert, Debian's librsvg2-bin, when installed)");

@@ -161,8 +161,8 @@ ReportOutcome writeReport(const ReportOptions& options) {
   fs::create_directories(out / "figures", ec);
   if (ec) throw InputError(options.out_dir + ": cannot create folder (" + ec.message() + ")");
   MapFiles maps(options);
-  const std::vector<SummaryRow> summary =
-      summarize(data, [&](const std::string& m, int r) { return maps.vertices(m, r); });
+  const std::vector<SummaryRow> summary = summarize(
+      data, [&](const std::string& m, int r) { return maps.vertices(m, r); }, options.scenarios);
 
   CsvTable table;
   table.header = {"map",        "resolution", "vertices",        "algorithm",

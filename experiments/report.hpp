@@ -3,6 +3,7 @@
 /// The study's tables and figures from a results CSV.
 
 #include <cstddef>
+#include <set>
 #include <string>
 
 namespace mrmp {
@@ -17,6 +18,9 @@ struct ReportOptions {
   /// Converts each SVG figure to PDF (run as `<converter> -f pdf -o FILE.pdf FILE.svg`, looked up
   /// in PATH unless it names a path); empty for SVG only.
   std::string pdf_converter = "rsvg-convert";
+  /// The scenario ids of every Table II cell (e.g. the study's 1-25; see summarize()); empty:
+  /// the scenarios the rows of each map have.
+  std::set<int> scenarios{};
 };
 
 /// What writeReport wrote.

@@ -173,24 +173,94 @@ std::vector<std::string> orderedMaps(const ReportData& data) {
   return out;
 }
 
-std::vector<SummaryRow> summarize(const ReportData& data, const VertexCount& vertices) {
-  // (map, r) -> scenarios present; (map, r, solver) -> scenario -> largest count solved.
-  std::map<std::pair<std::string, int>, std::set<std::string>> present;
+std::set<int> parseScenarioSet(const std::string& text) {
+  std::set<int> out;
+  const auto bad = [&]() {
+    return InputError("scenarios: expected ids and ranges such as 1-25 or 1,3,5-9, got '" + text +
+                      "'");
+  };
+  const auto id = [&](const std::string& s) {
+    int v = 0;
+    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (s.empty() || ec != std::errc() || end != s.data() + s.size() || v < 1 || v > 1000000) {
+      throw bad();
+    }
+    return v;
+  };
+  std::size_t begin = 0;
+  while (begin <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', begin), text.size());
+    const std::string item = text.substr(begin, comma - begin);
+    const std::size_t dash = item.find('-');
+    const int lo = id(item.substr(0, dash));
+    const int hi = dash == std::string::npos ? lo : id(item.substr(dash + 1));
+    if (hi < lo) throw bad();
+    for (int v = lo; v <= hi; ++v) out.insert(v);
+    begin = comma + 1;
+  }
+  return out;
+}
+
+std::vector<SummaryRow> summarize(const ReportData& data, const VertexCount& vertices,
+                                  const std::set<int>& scenarios) {
+  // A unit is "<scenario>" or "<scenario>#<seed>": its scenario id and its seed suffix.
+  const auto split = [](const std::string& unit) {
+    const std::size_t hash = unit.find('#');
+    return std::make_pair(unit.substr(0, hash),
+                          hash == std::string::npos ? std::string() : unit.substr(hash));
+  };
+  const auto canonical = [&](const std::string& unit) {
+    const auto [id, seed] = split(unit);
+    int v = 0;
+    const auto [end, ec] = std::from_chars(id.data(), id.data() + id.size(), v);
+    return ec == std::errc() && end == id.data() + id.size() ? std::to_string(v) + seed : unit;
+  };
+  // map -> scenarios present at any resolution for any solver (the study's files list only
+  // solved instances, so a scenario no solver solved at some r is still known from the others);
+  // (map, r) -> solver -> scenario -> largest count solved.
+  std::map<std::string, std::set<std::string>> present;
+  std::map<std::string, std::set<std::string>> seeds;
+  std::set<std::pair<std::string, int>> cells;
   std::map<std::pair<std::string, int>, std::map<std::string, std::map<std::string, int>>> best;
   std::map<std::pair<std::string, int>, std::map<std::string, std::size_t>> solved;
   for (const ReportRecord& r : data.records) {
     const auto key = std::make_pair(r.map, r.resolution);
-    present[key].insert(r.unit);
+    const std::string unit = canonical(r.unit);
+    cells.insert(key);
+    present[r.map].insert(unit);
+    seeds[r.map].insert(split(unit).second);
     if (!r.solved) continue;
-    int& b = best[key][r.solver][r.unit];
+    if (!scenarios.empty()) {
+      int v = 0;
+      const std::string id = split(unit).first;
+      const auto [end, ec] = std::from_chars(id.data(), id.data() + id.size(), v);
+      if (ec != std::errc() || end != id.data() + id.size() || scenarios.count(v) == 0) continue;
+    }
+    int& b = best[key][r.solver][unit];
     b = std::max(b, r.agents);
     ++solved[key][r.solver];
   }
+  if (data.study_format) {
+    // Only solved instances have rows: a map without any at some resolution solved nothing there.
+    std::set<int> resolutions;
+    for (const auto& cell : cells) resolutions.insert(cell.second);
+    for (const auto& [map, units] : present) {
+      for (const int r : resolutions) cells.insert({map, r});
+    }
+  }
+  if (!scenarios.empty()) {
+    // The stated set, with every seed the map's rows have.
+    for (auto& [map, units] : present) {
+      units.clear();
+      for (const int id : scenarios) {
+        for (const std::string& seed : seeds[map]) units.insert(std::to_string(id) + seed);
+      }
+    }
+  }
   std::vector<SummaryRow> out;
   for (const std::string& map : orderedMaps(data)) {
-    for (auto it = present.lower_bound({map, 0}); it != present.end() && it->first.first == map;
-         ++it) {
-      const int r = it->first.second;
+    for (auto it = cells.lower_bound({map, 0}); it != cells.end() && it->first == map; ++it) {
+      const int r = it->second;
       const std::optional<std::size_t> n = vertices ? vertices(map, r) : std::nullopt;
       for (const std::string& solver : data.solvers) {
         SummaryRow row;
@@ -198,16 +268,16 @@ std::vector<SummaryRow> summarize(const ReportData& data, const VertexCount& ver
         row.resolution = r;
         row.vertices = n;
         row.algorithm = solver;
-        const auto& by_unit = best[it->first][solver];
+        const auto& by_unit = best[*it][solver];
         bool first = true;
-        for (const std::string& unit : it->second) {
+        for (const std::string& unit : present[map]) {
           const auto u = by_unit.find(unit);
           const int k = u == by_unit.end() ? 0 : u->second;
           row.min_agents = first ? k : std::min(row.min_agents, k);
           row.max_agents = std::max(row.max_agents, k);
           first = false;
         }
-        row.instances_solved = solved[it->first][solver];
+        row.instances_solved = solved[*it][solver];
         out.push_back(std::move(row));
       }
     }

@@ -93,9 +93,19 @@ using VertexCount = std::function<std::optional<std::size_t>(const std::string&,
 /// other), by name within a group.
 std::vector<std::string> orderedMaps(const ReportData& data);
 
-/// The summary of every (map, resolution) and solver. A scenario is present at (map, r) when any
-/// row of any solver has it; a present scenario without a solved row of a solver counts 0 for
-/// that solver (the study's files list only solved instances).
-std::vector<SummaryRow> summarize(const ReportData& data, const VertexCount& vertices);
+/// The summary of every (map, resolution) with rows, for every solver (in the study's format,
+/// where only solved instances have rows, every map at every resolution of the file). Each
+/// cell's minimum and maximum run over the map's scenarios: `scenarios` when given (e.g. the
+/// study's 1-25), else every scenario any row of the map has, at any resolution and for any
+/// solver. A scenario without a solved row of a solver at that resolution counts 0 (the study's
+/// files list only solved instances, so a scenario no solver solved at r = 4 has no row there).
+/// With several seeds, each scenario counts once per seed the map's rows have; rows of
+/// scenarios outside `scenarios` are left out.
+std::vector<SummaryRow> summarize(const ReportData& data, const VertexCount& vertices,
+                                  const std::set<int>& scenarios = {});
+
+/// Scenario ids from text such as "1-25" or "1,3,5-9" (ids 1 to 1000000). Throws InputError
+/// naming the text otherwise.
+std::set<int> parseScenarioSet(const std::string& text);
 
 }  // namespace mrmp

@@ -22,3 +22,5 @@ add_dependencies(experiments_report_paper_test mrmp_cli)
 mrmp_add_test(experiments_report_ompl_log_test SOURCES report_ompl_log_test.cpp
               LIBS mrmp::experiments mrmp::envs)
 add_dependencies(experiments_report_ompl_log_test mrmp_cli)
+mrmp_add_test(experiments_report_table2_test SOURCES report_table2_test.cpp
+              LIBS mrmp::experiments mrmp::envs)

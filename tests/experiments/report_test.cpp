@@ -51,7 +51,8 @@ TEST(Report, SyntheticStudyCsvGivesKnownMinMax) {
   const auto s = summary(dir / "out");
   EXPECT_EQ(s.at("empty-8-8 1 cbs"), "0 8 3 []");
   EXPECT_EQ(s.at("empty-8-8 1 cbswp"), "4 12 6 []");
-  EXPECT_EQ(s.at("empty-8-8 2 cbs"), "4 4 1 []");
+  // Scenarios 2 and 3 have rows at r = 1 only: at r = 2 they count 0.
+  EXPECT_EQ(s.at("empty-8-8 2 cbs"), "0 4 1 []");
   EXPECT_EQ(s.at("empty-8-8 2 cbswp"), "0 0 0 []");
   EXPECT_EQ(out.summary_rows, 4u);
   // Group and map figures (one map: both have runtime, success and cost ratio) and the index.
