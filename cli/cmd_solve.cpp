@@ -17,6 +17,7 @@
 #include "cli/process_info.hpp"
 #include "envs/plan_formats.hpp"
 #include "envs/plan_io.hpp"
+#include "mrmp/analysis/advice.hpp"
 #include "mrmp/error.hpp"
 #include "mrmp/validate.hpp"
 #include "solvers/solver_registry.hpp"
@@ -41,6 +42,10 @@ struct SolveOptions {
   std::string visualizer_out;  // mapf-visualizer result file
   bool json = false;
   bool validate = true;
+  std::string prefer = "complete";  // --solver auto: the flowchart's preference
+  std::string model;                // --solver auto: a learned model instead of the flowchart
+  CLI::Option* prefer_option = nullptr;
+  CLI::Option* model_option = nullptr;
 };
 
 ParamList parseParams(const std::vector<std::string>& items) {
@@ -97,7 +102,22 @@ int run(const SolveOptions& o) {
   termination.setStopFlag(&g_stop);
   std::optional<StopOnSignal> signals;
   signals.emplace();
-  auto solver = makeSolver(o.solver, parseParams(o.params));
+  // --solver auto picks CBS or CBSw/P once the problem is built (analysis/advice.hpp); its
+  // parameters must suit both.
+  const bool advised = o.solver == "auto";
+  if (!advised && (o.prefer_option->count() > 0 || o.model_option->count() > 0)) {
+    throw InputError(std::string(o.model_option->count() > 0 ? "--model" : "--prefer") +
+                     " applies to --solver auto only");
+  }
+  std::unique_ptr<Solver> solver;
+  std::optional<AdviceModel> model;
+  if (advised) {
+    for (const char* name : {"cbs", "cbswp"}) makeSolver(name, parseParams(o.params));
+    if (!o.model.empty()) model = loadAdviceModel(o.model);
+  } else {
+    solver = makeSolver(o.solver, parseParams(o.params));
+  }
+  std::optional<Advice> advice;
 
   Problem problem;
   SolveResult result;
@@ -109,8 +129,13 @@ int run(const SolveOptions& o) {
     result.status =
         e.reason() == StopReason::Interrupted ? SolveStatus::Interrupted : SolveStatus::Timeout;
   }
-  const double setup_s = secondsSince(start);
   const bool loaded = problem.built();
+  if (loaded && advised) {
+    // The advice's topology analysis counts as setup.
+    advice = adviseProblem(problem, parsePreference(o.prefer), model ? &*model : nullptr);
+    solver = makeSolver(solverChoiceName(advice->choice), parseParams(o.params));
+  }
+  const double setup_s = secondsSince(start);
   if (loaded) {
     const SolveInput input{problem.instance, *problem.conflicts, termination, nullptr};
     result = solver->solve(input);
@@ -168,10 +193,19 @@ int run(const SolveOptions& o) {
     j["peak_rss_bytes"] = peakRssBytes();
     if (result.solved() && o.validate) j["valid"] = validation.valid;
     if (!validation.valid) j["violation"] = validation.violation;
-    j["solver"] = solver->name();
+    j["solver"] = solver ? solver->name() : o.solver;
     json params = json::object();
-    for (const auto& [k, v] : solver->params()) params[k] = v;
+    if (solver) {
+      for (const auto& [k, v] : solver->params()) params[k] = v;
+    }
     j["params"] = params;
+    if (advised) {
+      j["auto_choice"] = advice ? json(solverChoiceName(advice->choice)) : json(nullptr);
+      if (advice) {
+        j["advice"] = {
+            {"policy", advice->policy}, {"reason", advice->reason}, {"path", adviceLines(*advice)}};
+      }
+    }
     if (loaded) {
       j[grid ? "map" : "problem"] = problem.name;
     } else {
@@ -191,6 +225,10 @@ int run(const SolveOptions& o) {
     std::cout << "status       " << toString(result.status);
     if (!loaded) std::cout << " (during setup: " << setup_step << ")";
     std::cout << "\n";
+    if (advice) {
+      std::cout << "solver       " << solver->name() << " (auto, " << advice->policy << ": "
+                << advice->reason << ")\n";
+    }
     if (result.solved()) {
       std::cout << "soc          " << double(soc_steps) / r << (grid ? " cells (" : " (")
                 << soc_steps << " timesteps)\n"
@@ -223,9 +261,23 @@ Command addSolveCommand(CLI::App& app) {
   addProblemOptions(*sub, o->problem);
   std::string names;
   for (const auto& n : solverNames()) names += (names.empty() ? "" : "|") + n;
-  sub->add_option("-s,--solver", o->solver, "Solver: " + names)
-      ->check(CLI::IsMember(solverNames()))
+  std::vector<std::string> choices = solverNames();
+  choices.push_back("auto");
+  sub->add_option(
+         "-s,--solver", o->solver,
+         "Solver: " + names + "|auto (CBS or CBSw/P, as mrmp recommend advises for the problem)")
+      ->check(CLI::IsMember(choices))
       ->capture_default_str();
+  o->prefer_option =
+      sub->add_option("--prefer", o->prefer,
+                      "--solver auto: what small problems in narrow spaces favour: complete (CBS) "
+                      "or fast (CBSw/P)")
+          ->check(CLI::IsMember({"complete", "fast"}))
+          ->capture_default_str();
+  o->model_option = sub->add_option("--model", o->model,
+                                    "--solver auto: a learned model (mrmp recommend --learn) "
+                                    "instead of the flowchart")
+                        ->check(CLI::ExistingFile);
   sub->add_option("-p,--param", o->params, "Solver parameter KEY=VALUE (repeatable)");
   sub->add_option("-t,--time-limit", o->time_limit, "Seconds before giving up")
       ->check(positiveSeconds(1e7))

@@ -2,6 +2,7 @@
 // The CLI's subcommands. Each add*Command registers its options on `app` and returns the
 // command: the subcommand it created and what runs it once the command line is parsed.
 
+#include <cstdint>
 #include <functional>
 #include <string>
 
@@ -11,6 +12,12 @@
 
 namespace mrmp {
 struct Problem;
+}  // namespace mrmp
+
+namespace mrmp {
+struct Advice;
+struct AdviceModel;
+enum class Preference : std::uint8_t;
 }  // namespace mrmp
 
 namespace mrmp::cli {
@@ -37,6 +44,11 @@ Command addMergeCommand(CLI::App& app);
 Command addReportCommand(CLI::App& app);
 Command addTopologyCommand(CLI::App& app);
 Command addRenderCommand(CLI::App& app);
+Command addRecommendCommand(CLI::App& app);
+
+/// The solver advice (analysis/advice.hpp) for a built `problem`: the learned `model` when not
+/// null, else the flowchart with `prefer` (cli/cmd_recommend.cpp; used by `solve --solver auto`).
+Advice adviseProblem(const Problem& problem, Preference prefer, const AdviceModel* model);
 
 /// Writes the HTML animation of `solution` on `problem` to `html_file` (cli/cmd_render.cpp;
 /// used by `solve --render`). Throws InputError when it cannot be written.

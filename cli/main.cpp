@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
   std::vector<Command> commands = {
       addRoadmapCommand(app),  addGenerateCommand(app),   addSolveCommand(app),
       addValidateCommand(app), addExperimentCommand(app), addMergeCommand(app),
-      addReportCommand(app),   addRenderCommand(app),
+      addReportCommand(app),   addRenderCommand(app),     addRecommendCommand(app),
       addTopologyCommand(app),
   };
   try {

@@ -3,10 +3,10 @@
 #include <csignal>
 #include <cstring>
 
-#include "mrmp/experiments/csv_table.hpp"
 #include "mrmp/error.hpp"
-#include "mrmp/validate.hpp"
+#include "mrmp/experiments/csv_table.hpp"
 #include "mrmp/solvers/solver_registry.hpp"
+#include "mrmp/validate.hpp"
 
 namespace mrmp {
 
@@ -20,6 +20,9 @@ ResultRow instanceRow(const InstanceTask& task, const std::string& status) {
   row.agents = task.agents;
   row.status = status;
   row.params = s.params_text;
+  if (!task.chosen.empty()) {
+    row.params += (row.params.empty() ? "" : ";") + autoChoiceParam(task.chosen);
+  }
   row.seed = s.seed;
   row.time_limit = task.time_limit_s;
   row.edge_check = task.edge_check == EdgeCheck::Swept ? "swept" : "midpoint";
@@ -37,7 +40,11 @@ InstanceOutcome runInstance(const InstanceTask& task, std::shared_ptr<const Prob
   Problem problem;
   std::unique_ptr<Solver> solver;
   try {
-    solver = makeSolver(task.series->solver, task.series->params);
+    if (task.series->solver == kAutoSolver && task.chosen.empty()) {
+      throw InputError("auto: no solver chosen for the instance");
+    }
+    solver = task.chosen.empty() ? makeSolver(task.series->solver, task.series->params)
+                                 : makeSolver(task.chosen, {});
     const auto agents =
         movingAiAgents(scenario, *setting->map, task.agents, setting->spec.roadmap.footprint);
     BuildOptions options;

@@ -21,6 +21,9 @@ struct InstanceTask {
   double time_limit_s = 0.0;                   ///< deadline of the instance's setup and search
   EdgeCheck edge_check = EdgeCheck::Midpoint;  ///< recorded in the row (the setting's check)
   const std::atomic<bool>* stop = nullptr;     ///< optional stop flag for the solver
+  /// Series of kAutoSolver: the solver the advice chose (cbs or cbswp), run with its defaults;
+  /// the row keeps algorithm auto and adds autoChoiceParam(chosen) to its params.
+  std::string chosen;
 };
 
 /// What running an instance gives: its row (without provenance and peak memory) and, for an

@@ -18,6 +18,7 @@
 
 #include "mrmp/envs/movingai.hpp"
 #include "mrmp/error.hpp"
+#include "mrmp/experiments/advice_data.hpp"
 #include "mrmp/experiments/csv_table.hpp"
 #include "mrmp/experiments/map_topology.hpp"
 #include "mrmp/experiments/report_data.hpp"
@@ -244,8 +245,15 @@ ReportOutcome writeReport(const ReportOptions& options) {
     }
     addFigures(map + " (" + topologyGroup(map) + ")", "map-" + map, records);
   }
-  writeText(out / "index.md", indexMarkdown(index));
-  writeText(out / "index.html", indexHtml(index));
+  std::string markdown = indexMarkdown(index);
+  std::string html = indexHtml(index);
+  if (const auto advice =
+          adviceReportSection(data, mapFileLookup(options.maps_dir, options.results))) {
+    markdown += advice->markdown;
+    html.insert(std::min(html.size(), html.rfind("</body>")), advice->html);
+  }
+  writeText(out / "index.md", markdown);
+  writeText(out / "index.html", html);
   result.index = (out / "index.html").string();
   return result;
 }

@@ -44,6 +44,9 @@ struct ReportOutcome {
 /// - index.md and index.html: the sweep's settings (solvers and their parameters, time limits,
 ///   git revisions, hosts, seeds, edge checks, dates, instance counts: from the rows' provenance
 ///   columns), the summary as a table, and links to every figure and PDF.
+/// - a "Solver advice" section in the index when the results have CBS and CBSw/P rows and their
+///   maps are found (adviceReportSection, advice_data.hpp): hit rates of the flowchart, the
+///   leave-one-map-out learned tree and the constant policies.
 /// Vertex counts come from building the hybrid grid roadmap of <maps_dir>/<map>.map (footprint
 /// 0.5) or, without maps_dir, of the map files listed in maps.csv next to the results file (as
 /// runSweep writes it); they are left empty for maps not found. Throws InputError / ParseError

@@ -10,6 +10,7 @@
 #include "mrmp/experiments/csv_table.hpp"
 #include "mrmp/experiments/map_topology.hpp"
 #include "mrmp/experiments/result_row.hpp"
+#include "mrmp/experiments/sweep_config.hpp"
 
 namespace mrmp {
 namespace {
@@ -98,12 +99,19 @@ ReportData loadReportData(const std::string& path) {
     return c < 0 ? kNone : t.rows[i][std::size_t(c)];
   };
 
+  // The parameter set of a row's series: an auto row's params also name the solver that ran
+  // ("chosen=..."), which varies within one series.
+  const auto series_params = [&](const std::vector<std::string>& row, const std::string& algo) {
+    if (params < 0) return std::string();
+    const std::string& p = row[std::size_t(params)];
+    return algo == kAutoSolver ? withoutAutoChoice(p) : p;
+  };
   std::set<std::string> seeds;
   std::map<std::string, std::set<std::string>> params_of;
   for (const auto& row : t.rows) {
     if (seed >= 0) seeds.insert(row[std::size_t(seed)]);
     const std::string algo = canonicalAlgorithm(row[col[3]], data.study_format);
-    params_of[algo].insert(params >= 0 ? row[std::size_t(params)] : "");
+    params_of[algo].insert(series_params(row, algo));
   }
   std::set<std::string> labels;
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
@@ -114,7 +122,7 @@ ReportData loadReportData(const std::string& path) {
     r.unit = row[col[2]];
     if (seeds.size() > 1) r.unit += "#" + row[std::size_t(seed)];
     r.solver = canonicalAlgorithm(row[col[3]], data.study_format);
-    if (params_of[r.solver].size() > 1) r.solver += "[" + row[std::size_t(params)] + "]";
+    if (params_of[r.solver].size() > 1) r.solver += "[" + series_params(row, r.solver) + "]";
     r.agents = toInt(t, i, col[4]);
     r.time_s = row[col[5]].empty() ? 0.0 : toDouble(t, i, col[5]);
     const bool has_cost = !row[col[6]].empty();

@@ -53,7 +53,8 @@ struct ReportData {
   bool study_format = false;  ///< no status column: the study's own data (only solved rows)
   std::vector<ReportRecord> records;
   /// Solver labels: the canonical algorithm name (cbs, cbswp...), with "[params]" appended when
-  /// one algorithm ran with several parameter sets; cbs and cbswp first, then by name.
+  /// one algorithm ran with several parameter sets (of `auto` rows, the params without the
+  /// chosen solver, see sweep_config.hpp); cbs and cbswp first, then by name.
   std::vector<std::string> solvers;
   std::size_t invalid = 0;  ///< solved rows with valid=false (counted as not solved)
   ReportSettings settings;  ///< from the provenance columns

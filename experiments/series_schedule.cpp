@@ -43,7 +43,7 @@ std::vector<Series> planSeries(const SweepConfig& config) {
             s.seed = seed;
             ParamList given = spec.params;
             if (spec.takes_seed) given.emplace_back("seed", std::to_string(seed));
-            s.params = makeSolver(spec.name, given)->params();
+            s.params = spec.name == kAutoSolver ? given : makeSolver(spec.name, given)->params();
             s.params_text = formatParams(s.params);
             out.push_back(std::move(s));
           }

@@ -12,6 +12,7 @@
 #include <limits>
 #include <map>
 
+#include "mrmp/analysis/advice.hpp"
 #include "mrmp/envs/movingai.hpp"
 #include "mrmp/error.hpp"
 #include "mrmp/solvers/solver_registry.hpp"
@@ -208,6 +209,38 @@ void readScenarios(const Reader& r, const YAML::Node& node, SweepConfig& c) {
   }
 }
 
+/// The parameters of `auto` (prefer, model), checked, in that order, prefer filled in; the model
+/// file resolved against the sweep file's folder and read.
+void readAutoParams(const Reader& r, const YAML::Node& item, const std::string& key,
+                    SolverSpec& spec) {
+  std::string prefer = "complete", model;
+  for (const auto& [k, v] : spec.params) {
+    const std::string full = key + ".params." + k;
+    if (k == "prefer") {
+      try {
+        prefer = preferenceName(parsePreference(v));
+      } catch (const InputError& e) {
+        r.fail(item["params"][k], full, e.what());
+      }
+    } else if (k == "model") {
+      const YAML::Node node = item["params"]["model"];
+      model = fs::absolute(r.path(node, full)).lexically_normal().string();
+      if (model.find_first_of(";=") != std::string::npos) {
+        r.fail(node, full, "the path may not contain ';' or '=' (results record it in params)");
+      }
+      try {
+        loadAdviceModel(model);
+      } catch (const InputError& e) {
+        r.fail(node, full, e.what());
+      }
+    } else {
+      r.fail(item["params"][k], full, "unknown parameter of auto (known: prefer, model)");
+    }
+  }
+  spec.params = {{"prefer", prefer}};
+  if (!model.empty()) spec.params.emplace_back("model", model);
+}
+
 void readSolvers(const Reader& r, const YAML::Node& node, SweepConfig& c) {
   const auto items = r.list(node, "solvers");
   for (std::size_t i = 0; i < items.size(); ++i) {
@@ -227,11 +260,17 @@ void readSolvers(const Reader& r, const YAML::Node& node, SweepConfig& c) {
       }
       if (spec.name.empty()) r.fail(items[i], key + ".name", "required");
     }
-    try {
-      const auto solver = makeSolver(spec.name, spec.params);
-      for (const auto& [k, v] : solver->params()) spec.takes_seed = spec.takes_seed || k == "seed";
-    } catch (const InputError& e) {
-      r.fail(items[i], key, e.what());
+    if (spec.name == kAutoSolver) {
+      readAutoParams(r, items[i], key, spec);
+    } else {
+      try {
+        const auto solver = makeSolver(spec.name, spec.params);
+        for (const auto& [k, v] : solver->params()) {
+          spec.takes_seed = spec.takes_seed || k == "seed";
+        }
+      } catch (const InputError& e) {
+        r.fail(items[i], key, e.what());
+      }
     }
     for (const auto& [k, v] : spec.params) {
       if (k == "seed") r.fail(items[i], key + ".params.seed", "set it with 'seeds:' instead");
@@ -375,6 +414,20 @@ SweepConfig loadSweepConfig(const std::string& path, const VariableLookup& varia
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const fs::path base = fs::absolute(path).parent_path();
   return parseSweepConfig(text, path, base.string(), variables);
+}
+
+std::string autoChoiceParam(const std::string& solver) { return "chosen=" + solver; }
+
+std::string withoutAutoChoice(const std::string& params_text) {
+  std::string out;
+  std::size_t begin = 0;
+  while (begin <= params_text.size()) {
+    const std::size_t end = std::min(params_text.find(';', begin), params_text.size());
+    const std::string item = params_text.substr(begin, end - begin);
+    if (item.rfind("chosen=", 0) != 0) out += (out.empty() ? "" : ";") + item;
+    begin = end + 1;
+  }
+  return out;
 }
 
 }  // namespace mrmp

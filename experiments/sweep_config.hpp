@@ -16,9 +16,21 @@
 
 namespace mrmp {
 
+/// The solver name of the advised choice: each instance runs CBS or CBSw/P as the solver advice
+/// (analysis/advice.hpp) picks for its map, resolution and agents. Its parameters: `prefer`
+/// (complete or fast, the flowchart's preference; default complete) and `model` (a learned
+/// model file, used instead of the flowchart).
+inline constexpr const char* kAutoSolver = "auto";
+
+/// The item an `auto` row adds to its params to record the solver that ran: "chosen=<name>".
+std::string autoChoiceParam(const std::string& solver);
+
+/// `params_text` ("k=v;k=v") without its "chosen=..." item: the params of an `auto` row's series.
+std::string withoutAutoChoice(const std::string& params_text);
+
 /// A solver of the sweep: a registry name and the parameters set in the sweep file.
 struct SolverSpec {
-  std::string name;  ///< registry name (cbs, cbswp, pbs, pp)
+  std::string name;  ///< registry name (cbs, cbswp, pbs, pp) or kAutoSolver
   ParamList params;  ///< parameters as written in the sweep file (the seed is added per series)
   bool takes_seed = false;  ///< whether the solver has a "seed" parameter
 };

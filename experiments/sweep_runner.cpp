@@ -14,11 +14,12 @@
 #include <new>
 
 #include "mrmp/envs/movingai.hpp"
+#include "mrmp/error.hpp"
+#include "mrmp/experiments/advice_data.hpp"
 #include "mrmp/experiments/child_process.hpp"
 #include "mrmp/experiments/csv_table.hpp"
 #include "mrmp/experiments/instance_runner.hpp"
 #include "mrmp/experiments/results_file.hpp"
-#include "mrmp/error.hpp"
 
 namespace mrmp {
 namespace {
@@ -83,7 +84,11 @@ void writeMapList(const SweepConfig& config, const fs::path& dir) {
 class SweepRun {
  public:
   SweepRun(const SweepConfig& config, const SweepOptions& options)
-      : config_(config), options_(options), start_(Clock::now()) {}
+      : config_(config), options_(options), start_(Clock::now()) {
+    MapAdviceOptions advice;
+    advice.footprint = config.footprint;
+    advice_maps_ = MapAdviceCache(advice);
+  }
 
   SweepOutcome run() {
     if (options_.jobs < 1) throw InputError("jobs must be at least 1");
@@ -129,7 +134,10 @@ class SweepRun {
       ++users_[cacheKey(series_[i])];
     }
     for (const ResultRow& row : file_->existing()) {
-      const auto it = index.find(rowSeriesKey(row));
+      // An auto row's params also name the solver that ran; its series has them without.
+      ResultRow series_row = row;
+      if (row.algorithm == kAutoSolver) series_row.params = withoutAutoChoice(row.params);
+      const auto it = index.find(rowSeriesKey(series_row));
       if (it == index.end()) continue;
       states_[it->second].outcomes[row.agents] = row.solved();
       ++progress_.skipped;
@@ -161,6 +169,26 @@ class SweepRun {
     if (!cache) cache = std::make_unique<CacheEntry>();
     st.available = int(scenario->entries.size());
     st.loaded = true;
+  }
+
+  /// The advice for `agents` agents of an auto series: the map's topology is measured once per
+  /// map (MapAdviceCache) in this process, before forking.
+  SolverChoice advise(const Series& s, const ProblemSetting& setting, int agents) {
+    std::string prefer = "complete", model;
+    for (const auto& [k, v] : s.params) {
+      if (k == "prefer") prefer = v;
+      if (k == "model") model = v;
+    }
+    const MapAdviceFacts& facts = advice_maps_.facts(s.map_file, *setting.map, s.resolution);
+    const AdviceInput input = gridAdviceInput(facts, agents, s.resolution);
+    if (!model.empty()) {
+      auto& m = models_[model];
+      if (!m) m = std::make_unique<AdviceModel>(loadAdviceModel(model));
+      return m->advise(input).choice;
+    }
+    AdviceParams p;
+    p.prefer = parsePreference(prefer);
+    return adviseByFlowchart(input, p).choice;
   }
 
   /// Drops what only finished series used.
@@ -257,6 +285,7 @@ class SweepRun {
     r.task.time_limit_s = config_.time_limit_s;
     r.task.edge_check = config_.edge_check;
     const auto setting = settings_.at(settingKey(s));
+    if (s.solver == kAutoSolver) r.task.chosen = solverChoiceName(advise(s, *setting, agents));
     const Scenario* scenario = scenarios_.at(s.scenario_file).get();
     DistanceCache* cache = &caches_.at(cacheKey(s))->cache;
     const InstanceTask task = r.task;
@@ -362,6 +391,8 @@ class SweepRun {
   std::vector<RunningInstance> running_;
   std::map<std::string, int> users_;
   std::map<std::string, std::shared_ptr<const ProblemSetting>> settings_;
+  MapAdviceCache advice_maps_;
+  std::map<std::string, std::unique_ptr<AdviceModel>> models_;
   std::map<std::string, std::shared_ptr<const Scenario>> scenarios_;
   std::map<std::string, std::unique_ptr<CacheEntry>> caches_;
   std::size_t cache_bytes_ = 0;

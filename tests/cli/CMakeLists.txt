@@ -17,3 +17,5 @@ mrmp_add_test(cli_render_test SOURCES render_test.cpp LIBS nlohmann_json::nlohma
 add_dependencies(cli_render_test mrmp_cli)
 mrmp_add_test(cli_topology_test SOURCES topology_test.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(cli_topology_test mrmp_cli)
+mrmp_add_test(cli_recommend_test SOURCES recommend_test.cpp LIBS nlohmann_json::nlohmann_json)
+add_dependencies(cli_recommend_test mrmp_cli)
