@@ -15,6 +15,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <fstream>
 #include <string>
 
 #include "cli_fixture.hpp"
@@ -83,6 +84,19 @@ TEST_F(TimeLimitCli, TextOutputNamesTheSetupStep) {
   EXPECT_NE(out().find("total "), std::string::npos) << out();
 }
 
+// Whether process `pid` has a handler for SIGINT (the SigCgt mask of /proc/<pid>/status).
+bool catchesSigint(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/status");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("SigCgt:", 0) == 0) {
+      const unsigned long long mask = std::stoull(line.substr(7), nullptr, 16);
+      return (mask >> (SIGINT - 1)) & 1ULL;
+    }
+  }
+  return false;
+}
+
 TEST_F(TimeLimitCli, CtrlCDuringSetupEndsQuickly) {
   const std::string cli = testing::cliPath().string();
   const std::string map = path("big.map"), scen = path("big.scen");
@@ -95,7 +109,10 @@ TEST_F(TimeLimitCli, CtrlCDuringSetupEndsQuickly) {
           "-r", "8", "-t", "600", "--json", static_cast<char*>(nullptr));
     _exit(98);
   }
-  usleep(300000);  // well inside the setup (seconds at r = 8), after the handler is installed
+  // Signal only once the process has installed its SIGINT handler (SigCgt in /proc), then a
+  // little later: well inside the setup, which takes seconds at r = 8.
+  for (int i = 0; i < 1000 && !catchesSigint(pid); ++i) usleep(10000);
+  usleep(100000);
   kill(pid, SIGINT);
   const auto t0 = Clock::now();
   int status = 0;
