@@ -307,7 +307,7 @@ int runEvaluate(const RecommendOptions& o) {
             << "policy         picked a solver that solved it   picked the faster one\n";
   for (const auto& [name, score] : policies) {
     char line[160];
-    std::snprintf(line, sizeof line, "%-14s %8s (%zu of %zu)          %8s (%zu)\n", name,
+    std::snprintf(line, sizeof line, "%-14s %8s (%6zu of %6zu)    %8s (%6zu)\n", name,
                   percent(score->solvedRate()).c_str(), score->solved, score->cases,
                   percent(score->fasterRate()).c_str(), score->faster);
     std::cout << line;
