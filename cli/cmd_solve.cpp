@@ -15,12 +15,12 @@
 #include "cli/number_checks.hpp"
 #include "cli/problem_options.hpp"
 #include "cli/process_info.hpp"
-#include "envs/plan_formats.hpp"
-#include "envs/plan_io.hpp"
 #include "mrmp/analysis/advice.hpp"
+#include "mrmp/envs/plan_formats.hpp"
+#include "mrmp/envs/plan_io.hpp"
 #include "mrmp/error.hpp"
+#include "mrmp/solvers/solver_registry.hpp"
 #include "mrmp/validate.hpp"
-#include "solvers/solver_registry.hpp"
 
 namespace mrmp::cli {
 namespace {
@@ -37,9 +37,9 @@ struct SolveOptions {
   double time_limit = 60.0;
   std::uint64_t node_limit = 0;
   std::string plan_out;
-  std::string render;
   std::string paths_out;       // CBSH2-RTC/EECBS paths file
   std::string visualizer_out;  // mapf-visualizer result file
+  std::string render;
   bool json = false;
   bool validate = true;
   std::string prefer = "complete";  // --solver auto: the flowchart's preference
@@ -151,15 +151,15 @@ int run(const SolveOptions& o) {
   if (result.solved() && !o.plan_out.empty()) {
     savePlan(problem.instance, result.solution, o.plan_out);
   }
-  if (result.solved() && !o.render.empty()) {
-    writePlanAnimation(problem, result.solution, o.render);
-  }
   if (result.solved() && !o.paths_out.empty()) {
     savePathsPlan(problem.instance, result.solution, o.paths_out);
   }
   if (result.solved() && !o.visualizer_out.empty()) {
     saveVisualizerPlan(problem.instance, result.solution,
                        visualizerContext(o, problem, result, solver->name()), o.visualizer_out);
+  }
+  if (result.solved() && !o.render.empty()) {
+    writePlanAnimation(problem, result.solution, o.render);
   }
 
   const bool grid = !o.problem.grid.map.empty();
@@ -285,14 +285,14 @@ Command addSolveCommand(CLI::App& app) {
   sub->add_option("--node-limit", o->node_limit, "High-level nodes before giving up (0: none)")
       ->check(nonNegativeInteger());
   sub->add_option("-o,--plan-out", o->plan_out, "Write the plan (JSON) here");
-  sub->add_option("--render", o->render,
-                  "Write the plan's animation here (HTML, as mrmp render --out writes it)");
   sub->add_option("--output-paths", o->paths_out,
                   "Also write the plan as CBSH2-RTC/EECBS paths ('Agent i: (row,col)->...'); grid "
                   "maps only: cells at r = 1, lattice points (cell x r) at r > 1");
   sub->add_option("--output-visualizer", o->visualizer_out,
                   "Also write the plan as a mapf-visualizer result file ((x,y) per timestep); grid "
                   "maps only: cells at r = 1, lattice points (cell x r) at r > 1");
+  sub->add_option("--render", o->render,
+                  "Write the plan's animation here (HTML, as mrmp render --out writes it)");
   sub->add_flag("--json", o->json, "Print one JSON object");
   sub->add_flag("!--no-validate", o->validate, "Skip validating the solution");
   return {sub, [o] { return run(*o); }};
