@@ -6,7 +6,7 @@ target_compile_options(mrmp_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
 target_compile_features(mrmp_warnings INTERFACE cxx_std_17)
 
 # MRMP_OLD_INCLUDES: also stage "<folder>/x.hpp" (the include form before "mrmp/<folder>/x.hpp").
-option(MRMP_OLD_INCLUDES "Also accept includes of the form \"<folder>/x.hpp\"" ON)
+option(MRMP_OLD_INCLUDES "Also accept includes of the form \"<folder>/x.hpp\"" OFF)
 
 # mrmp_add_library(<name> SOURCES ... [FOLDER dir] [HEADERS ...] [DEPS ...] [PRIVATE_DEPS ...])
 # One static library per folder, mrmp::<name>. Its headers (HEADERS, default every .hpp under the
