@@ -10,28 +10,12 @@
 #include <set>
 
 #include "mrmp/error.hpp"
+#include "mrmp/printable.hpp"
 
 namespace mrmp {
 namespace {
 
 namespace fs = std::filesystem;
-
-// `text` with control characters written as \xNN: messages are one line, and they quote keys,
-// values and yaml-cpp's own messages (which quote the character it stumbled on) as they are.
-std::string printable(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    const auto u = static_cast<unsigned char>(c);
-    if (u >= 0x20 && u != 0x7f) {
-      out += c;
-    } else {
-      char hex[8];
-      std::snprintf(hex, sizeof hex, "\\x%02x", unsigned(u));
-      out += hex;
-    }
-  }
-  return out;
-}
 
 // Typed access to YAML nodes with errors that name the file, line and key.
 class Reader {

@@ -22,8 +22,9 @@
 #include <urdf_model/model.h>
 #include <urdf_parser/urdf_parser.h>
 
-#include "mrmp/geometry/mesh_loader.hpp"
 #include "mrmp/error.hpp"
+#include "mrmp/geometry/mesh_loader.hpp"
+#include "mrmp/printable.hpp"
 
 namespace mrmp {
 namespace {
@@ -419,22 +420,6 @@ RobotModel loadUrdf(const std::string& path, const UrdfOptions& options) {
 }
 
 namespace {
-
-// `text` with control characters written as \xNN.
-std::string printable(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    const auto u = static_cast<unsigned char>(c);
-    if (u >= 0x20 && u != 0x7f) {
-      out += c;
-    } else {
-      char hex[8];
-      std::snprintf(hex, sizeof hex, "\\x%02x", unsigned(u));
-      out += hex;
-    }
-  }
-  return out;
-}
 
 // parseUrdf, with messages that may span lines.
 RobotModel parseUrdfText(const std::string& xml, const std::string& source_name,
