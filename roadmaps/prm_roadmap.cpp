@@ -1,9 +1,11 @@
 #include "mrmp/roadmaps/prm_roadmap.hpp"
+#include "mrmp/roadmaps/detail/planar_neighbours.hpp"
 #include "mrmp/roadmaps/detail/quiet_ompl.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <random>
@@ -297,7 +299,33 @@ Roadmap buildPrmRoadmapWith(ConfigSpace space, const ConfigBounds& bounds,
       prm = std::make_unique<og::PRMstar>(si);
     } else {
       prm = std::make_unique<og::PRM>(si);
-      prm->setMaxNearestNeighbors(params.k);
+    }
+    // Neighbours from our own exact index (ties by vertex id), so a seed gives one roadmap.
+    {
+      const auto states = boost::get(og::PRM::vertex_state_t(), prm->getRoadmap());
+      const og::PRM& planner = *prm;
+      auto index = std::make_shared<detail::PlanarNeighbours>(bounds, params.vertices);
+      auto found = std::make_shared<std::vector<std::uint32_t>>();
+      auto neighbours = std::make_shared<std::vector<og::PRM::Vertex>>();
+      const bool star = params.star;
+      const std::size_t k = params.k;
+      const double star_constant = std::exp(1.0) * (1.0 + 1.0 / double(configDimension(space)));
+      prm->setConnectionStrategy(
+          [=, &planner](const og::PRM::Vertex m) -> const std::vector<og::PRM::Vertex>& {
+            double c[3];
+            readState(space, states[m], c);
+            const std::size_t want =
+                star ? std::size_t(
+                           std::ceil(star_constant * std::log(double(planner.milestoneCount()))))
+                     : k;
+            const ob::State* q = states[m];
+            index->nearest(
+                c[0], c[1], want, [&](std::uint32_t id) { return si->distance(q, states[id]); },
+                *found);
+            neighbours->assign(found->begin(), found->end());
+            index->add(std::uint32_t(m), c[0], c[1]);
+            return *neighbours;
+          });
     }
     prm->setProblemDefinition(std::make_shared<ob::ProblemDefinition>(si));
     if (params.max_edge_length > 0.0) {

@@ -15,7 +15,10 @@
 /// - every edge {u, v} was accepted by the MotionValidity predicate (called once, u -> v with u
 ///   the older milestone) and lasts edgeDuration(u, v) timesteps;
 /// - deterministic: the same inputs and seed give the same roadmap in any process, whatever
-///   OMPL's global random seed (samples come from a std::mt19937_64 seeded with PrmParams::seed);
+///   OMPL's global random seed (samples come from a std::mt19937_64 seeded with PrmParams::seed,
+///   and each new milestone's neighbours are its exact k nearest earlier milestones in OMPL's
+///   metric, ties to the older one, from an index of our own rather than OMPL's default one,
+///   whose randomly seeded pivots reorder neighbours at equal distances);
 /// - vertices that got no edge are kept (a start or goal may be connected to them later);
 /// - OMPL's console output is silenced while building and the previous OMPL log level restored
 ///   (OMPL's level is process-wide: builds running concurrently in several threads may leave it

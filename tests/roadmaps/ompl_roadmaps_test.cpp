@@ -250,6 +250,47 @@ TEST(PrmRoadmap, MatchesTheDocumentedSamplerAndExactNearestNeighbours) {
   }
 }
 
+// Lattice points tie at equal distances everywhere: the neighbours must still be each vertex's k
+// nearest earlier vertices with ties to the smaller id (PRM and PRM*), every build the same.
+TEST(PrmRoadmap, EqualDistancesAreBrokenByTheSmallerVertexId) {
+  std::vector<std::vector<double>> lattice;
+  for (int y = 0; y < 9; ++y) {
+    for (int x = 0; x < 9; ++x) lattice.push_back({double(x), double(y)});
+  }
+  const std::size_t n = lattice.size();
+  const ConfigBounds bounds{-0.5, 8.5, -0.5, 8.5};
+  for (bool star : {false, true}) {
+    SCOPED_TRACE(star ? "prm*" : "prm");
+    PrmParams params = prm(n, 3, 4);
+    params.star = star;
+    const Roadmap g = buildPrmRoadmapWith(ConfigSpace::R2, bounds, kAlwaysValid, kAlwaysMotion,
+                                          params, EdgeTiming{}, lattice);
+    ASSERT_EQ(g.numVertices(), n);
+    std::set<std::pair<VertexId, VertexId>> want, got;
+    for (std::size_t m = 1; m < n; ++m) {
+      const std::size_t k =
+          star ? std::size_t(std::ceil(std::exp(1.0) * 1.5 * std::log(double(m + 1)))) : 4;
+      std::vector<std::pair<double, std::size_t>> older;
+      for (std::size_t o = 0; o < m; ++o) {
+        older.emplace_back(std::hypot(lattice[m][0] - lattice[o][0], lattice[m][1] - lattice[o][1]),
+                           o);
+      }
+      std::sort(older.begin(), older.end());
+      for (std::size_t i = 0; i < std::min(k, older.size()); ++i) {
+        want.emplace(VertexId(older[i].second), VertexId(m));
+      }
+    }
+    for (EdgeId e = 0; e < g.numEdges(); ++e) {
+      if (g.source(e) < g.target(e)) got.emplace(g.source(e), g.target(e));
+    }
+    EXPECT_EQ(got, want);
+    for (int again = 0; again < 3; ++again) {
+      expectIdentical(g, buildPrmRoadmapWith(ConfigSpace::R2, bounds, kAlwaysValid, kAlwaysMotion,
+                                             params, EdgeTiming{}, lattice));
+    }
+  }
+}
+
 TEST(PrmRoadmap, RequiredConfigurationsComeFirst) {
   const std::vector<std::vector<double>> required = {
       {1.0, 1.0, 4.0}, {9.0, 1.0, -1.0}, {1.0, 9.0, 0.0}, {9.0, 9.0, kPi}};
