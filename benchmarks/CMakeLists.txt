@@ -21,3 +21,9 @@ add_executable(topology_classes topology_classes.cpp)
 target_link_libraries(topology_classes PRIVATE mrmp::analysis mrmp::envs mrmp::experiments
                                                mrmp::warnings)
 target_compile_definitions(topology_classes PRIVATE MRMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# build/benchmarks/peer_table [--movingai DIR] [--solvers "cbs;pbs"] ...   (issue 13's peer table;
+# see benchmarks/README.md)
+add_executable(peer_table peer_table.cpp)
+target_link_libraries(peer_table PRIVATE mrmp::envs mrmp::solvers mrmp::experiments mrmp::warnings)
+target_compile_definitions(peer_table PRIVATE MRMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -17,7 +17,8 @@ target_compile_definitions(mrmp_test_support INTERFACE
   MRMP_BINARY_DIR="${PROJECT_BINARY_DIR}")
 target_link_libraries(mrmp_test_support INTERFACE GTest::gtest)
 
-foreach(dir mrmp geometry robots envs roadmaps solvers analysis experiments viz cli corpus)
+foreach(dir mrmp geometry robots envs roadmaps solvers analysis experiments viz cli corpus
+            benchmarks)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
