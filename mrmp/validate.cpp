@@ -5,27 +5,10 @@
 #include <stdexcept>
 #include <vector>
 
+#include "mrmp/trajectory.hpp"
+
 namespace mrmp {
 namespace {
-
-// Configurations of one agent at every integer time and at the middle of every unit interval.
-struct Trajectory {
-  int dim = 2;
-  std::vector<double> at;    // (horizon + 1) * dim: state at t
-  std::vector<double> mid;   // (horizon + 1) * dim: configuration at t + 1/2
-  std::vector<double> next;  // (horizon + 1) * dim: configuration at (t + 1)^- along the motion
-  const double* state(Timestep t) const { return &at[std::size_t(t) * dim]; }
-  const double* middle(Timestep t) const { return &mid[std::size_t(t) * dim]; }
-  const double* end(Timestep t) const { return &next[std::size_t(t) * dim]; }
-};
-
-void placeConfig(const Roadmap& r, const Place& p, double frac, double* out) {
-  if (p.atVertex()) {
-    std::copy(r.config(p.vertex), r.config(p.vertex) + r.dimension(), out);
-    return;
-  }
-  r.interpolate(p.edge, (p.step + frac) / r.duration(p.edge), out);
-}
 
 std::string at(const Instance& inst, AgentId a, Timestep t) {
   return inst.describe(a) + " at time " + std::to_string(t);
@@ -74,23 +57,7 @@ ValidationResult validateSolution(const Instance& instance, const Solution& solu
     horizon = std::max(horizon, endTime(p));
   }
 
-  // Sample every agent's trajectory.
-  std::vector<Trajectory> traj(n);
-  std::vector<Place> states, motions;
-  for (AgentId a = 0; a < n; ++a) {
-    const Roadmap& r = instance.roadmap(a);
-    expandPath(r, solution[a], horizon, states, motions);
-    Trajectory& tr = traj[a];
-    tr.dim = r.dimension();
-    tr.at.resize(std::size_t(horizon + 1) * tr.dim);
-    tr.mid.resize(tr.at.size());
-    tr.next.resize(tr.at.size());
-    for (Timestep t = 0; t <= horizon; ++t) {
-      placeConfig(r, states[t], 0.0, &tr.at[std::size_t(t) * tr.dim]);
-      placeConfig(r, motions[t], 0.5, &tr.mid[std::size_t(t) * tr.dim]);
-      placeConfig(r, motions[t], 1.0, &tr.next[std::size_t(t) * tr.dim]);
-    }
-  }
+  const std::vector<Trajectory> traj = sampleTrajectories(instance, solution, horizon);
 
   if (options.check_obstacles) {
     for (AgentId a = 0; a < n; ++a) {

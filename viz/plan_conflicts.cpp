@@ -5,26 +5,10 @@
 #include <numeric>
 #include <unordered_map>
 
+#include "mrmp/trajectory.hpp"
+
 namespace mrmp::viz {
 namespace {
-
-// Configurations of one agent at every integer time, at the middle of every unit interval and
-// at its end (as the validator samples them).
-struct Trajectory {
-  int dim = 2;
-  std::vector<double> at, mid, next;
-  const double* state(Timestep t) const { return &at[std::size_t(t) * dim]; }
-  const double* middle(Timestep t) const { return &mid[std::size_t(t) * dim]; }
-  const double* end(Timestep t) const { return &next[std::size_t(t) * dim]; }
-};
-
-void placeConfig(const Roadmap& r, const Place& p, double frac, double* out) {
-  if (p.atVertex()) {
-    std::copy(r.config(p.vertex), r.config(p.vertex) + r.dimension(), out);
-    return;
-  }
-  r.interpolate(p.edge, (p.step + frac) / r.duration(p.edge), out);
-}
 
 // Pairs of agents whose x intervals [lo, hi] overlap (sort and sweep).
 template <typename Visit>
@@ -97,22 +81,7 @@ ConflictList listConflicts(const Instance& instance, const Solution& solution,
   const auto n = static_cast<AgentId>(std::min(instance.size(), solution.size()));
   Timestep horizon = 0;
   for (AgentId a = 0; a < n; ++a) horizon = std::max(horizon, endTime(solution[a]));
-  std::vector<Trajectory> traj(n);
-  std::vector<Place> states, motions;
-  for (AgentId a = 0; a < n; ++a) {
-    const Roadmap& r = instance.roadmap(a);
-    expandPath(r, solution[a], horizon, states, motions);
-    Trajectory& tr = traj[a];
-    tr.dim = r.dimension();
-    tr.at.resize(std::size_t(horizon + 1) * tr.dim);
-    tr.mid.resize(tr.at.size());
-    tr.next.resize(tr.at.size());
-    for (Timestep t = 0; t <= horizon; ++t) {
-      placeConfig(r, states[t], 0.0, &tr.at[std::size_t(t) * tr.dim]);
-      placeConfig(r, motions[t], 0.5, &tr.mid[std::size_t(t) * tr.dim]);
-      placeConfig(r, motions[t], 1.0, &tr.next[std::size_t(t) * tr.dim]);
-    }
-  }
+  const std::vector<Trajectory> traj = sampleTrajectories(instance, solution, horizon);
   std::vector<double> radius(n);
   for (AgentId a = 0; a < n; ++a) radius[a] = geometry.boundingRadius(a);
   auto near = [&](const double* p, const double* q, double reach) {
