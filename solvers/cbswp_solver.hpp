@@ -13,6 +13,9 @@
 /// (it is not optimal in general) and the search is incomplete (some solvable instances have no
 /// solution consistent with any total priority order).
 ///
+/// Low level: "low_level" = astar (default: the study's trees) or sipp (solvers/sipp.hpp: the
+/// same path costs, with far fewer expansions where an agent must wait for a higher one).
+///
 /// Status: `solved`; `infeasible` only when a goal is unreachable from its start (a proof);
 /// `exhausted` when every priority order the tree can reach fails (a solution may still exist:
 /// incomplete); `timeout`, `node_limit`, `interrupted` from the Termination.
@@ -27,7 +30,7 @@ class CbswpSolver : public Solver {
  public:
   /// Parameters of CBSw/P.
   struct Params {
-    LowLevelParams low_level;     ///< "ll_max_expansions"
+    LowLevelParams low_level;     ///< "ll_max_expansions", "low_level" (astar | sipp)
     bool avoidance_table = true;  ///< "ll_cat": low-level ties by conflicts with lower agents
     static Params fromList(const ParamList& list);
     ParamList toList() const;

@@ -48,6 +48,19 @@ class ConflictAvoidanceTable {
   /// Whether the table has no entries.
   bool empty() const noexcept { return live_ == 0; }
 
+  /// Calls f(t) for the time of every timed entry at vertex v or for waiting at v, and for the
+  /// first time of every permanent one, in no particular order: atVertex(v, .) and onWait(v, .)
+  /// change only at these times and one after them (for searches over time intervals).
+  template <class F>
+  void forEachTimeAt(VertexId v, F&& f) const {
+    for (int kind : {int(kVertex), int(kWait)}) {
+      for (const auto* heads : {&heads_[kind], &permanent_heads_[kind]}) {
+        if (v >= heads->size()) continue;
+        for (std::uint32_t i = (*heads)[v]; i != kEnd; i = pool_[i].next) f(pool_[i].t);
+      }
+    }
+  }
+
  private:
   enum : int { kVertex = 0, kEdge = 1, kWait = 2 };
   static constexpr std::uint32_t kEnd = std::uint32_t(-1);

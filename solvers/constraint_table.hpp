@@ -58,6 +58,22 @@ class ConstraintTable {
   /// Number of entries.
   std::size_t size() const noexcept { return timed_.size() + permanent_.size(); }
 
+  /// What an entry restricts.
+  enum class EntryKind : std::uint8_t { Vertex, Edge, Wait };
+  /// Calls f(kind, id, t, permanent) for every entry, in no particular order: the time of a
+  /// timed entry, or the first time of a permanent one (for searches that index the table).
+  template <class F>
+  void forEachEntry(F&& f) const {
+    timed_.forEach([&](std::uint64_t k, std::uint32_t) {
+      const auto k32 = std::uint32_t(k >> 32);
+      f(EntryKind(k32 >> 30), k32 & ((1u << 30) - 1), Timestep(std::uint32_t(k)), false);
+    });
+    permanent_.forEach([&](std::uint64_t k, std::uint32_t from) {
+      const auto k32 = std::uint32_t(k);
+      f(EntryKind(k32 >> 30), k32 & ((1u << 30) - 1), Timestep(from), true);
+    });
+  }
+
  private:
   // Keys: kind (2 bits) | id (30 bits); timed keys add the time in the low 32 bits.
   enum : std::uint32_t { kVertex = 0, kEdge = 1, kWait = 2 };

@@ -8,6 +8,8 @@
 ///
 /// Guarantees: returned solutions are conflict-free; neither optimal nor complete.
 ///
+/// Low level: "low_level" = astar (default) or sipp (solvers/sipp.hpp: the same path costs).
+///
 /// Status: `solved`; `infeasible` only when a goal is unreachable from its start (a proof);
 /// `exhausted` when the depth-first search has backtracked out of every branch (a solution may
 /// still exist: incomplete); `timeout`, `node_limit`, `interrupted` from the Termination.
@@ -22,7 +24,7 @@ class PbsSolver : public Solver {
  public:
   /// Parameters of PBS.
   struct Params {
-    LowLevelParams low_level;     ///< "ll_max_expansions"
+    LowLevelParams low_level;     ///< "ll_max_expansions", "low_level" (astar | sipp)
     bool avoidance_table = true;  ///< "ll_cat": low-level ties by conflicts with lower agents
     static Params fromList(const ParamList& list);
     ParamList toList() const;

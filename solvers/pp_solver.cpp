@@ -9,12 +9,13 @@
 namespace mrmp {
 
 PpSolver::Params PpSolver::Params::fromList(const ParamList& list) {
-  rejectUnknown("pp", list, {"ll_max_expansions", "restarts", "seed"});
+  rejectUnknown("pp", list, {"ll_max_expansions", "restarts", "seed", "low_level"});
   Params p;
   for (const auto& [k, v] : list) {
     if (k == "ll_max_expansions") p.low_level.max_expansions = parseUnsigned(k, v);
     if (k == "restarts") p.restarts = parseUnsigned(k, v);
     if (k == "seed") p.seed = parseUnsigned(k, v);
+    if (k == "low_level") p.low_level.kind = parseLowLevel(k, v);
   }
   return p;
 }
@@ -22,7 +23,8 @@ PpSolver::Params PpSolver::Params::fromList(const ParamList& list) {
 ParamList PpSolver::Params::toList() const {
   return {{"ll_max_expansions", std::to_string(low_level.max_expansions)},
           {"restarts", std::to_string(restarts)},
-          {"seed", std::to_string(seed)}};
+          {"seed", std::to_string(seed)},
+          {"low_level", lowLevelName(low_level.kind)}};
 }
 
 SolveResult PpSolver::solve(const SolveInput& input) {

@@ -9,6 +9,8 @@
 ///
 /// Guarantees: returned solutions are conflict-free; neither optimal nor complete.
 ///
+/// Low level: "low_level" = astar (default) or sipp (solvers/sipp.hpp: the same path costs).
+///
 /// Status: `solved`; `infeasible` only when a goal is unreachable from its start (a proof);
 /// `exhausted` when the first order and every restart failed (a solution may still exist:
 /// incomplete); `timeout`, `interrupted` from the Termination.
@@ -25,7 +27,7 @@ class PpSolver : public Solver {
  public:
   /// Parameters of prioritized planning.
   struct Params {
-    LowLevelParams low_level;    ///< "ll_max_expansions"
+    LowLevelParams low_level;    ///< "ll_max_expansions", "low_level" (astar | sipp)
     std::uint64_t restarts = 0;  ///< "restarts": random orders tried after the first fails
     std::uint64_t seed = 1;      ///< "seed" of the order shuffles
     static Params fromList(const ParamList& list);

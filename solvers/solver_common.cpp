@@ -21,7 +21,11 @@ SolveStatus statusFor(StopReason reason) noexcept {
 }
 
 SolveSession::SolveSession(const SolveInput& input, const LowLevelParams& low_level)
-    : input_(input), astar_(low_level), start_(std::chrono::steady_clock::now()) {
+    : input_(input),
+      kind_(low_level.kind),
+      astar_(low_level),
+      sipp_(low_level),
+      start_(std::chrono::steady_clock::now()) {
   DistanceCache& cache = input.distances ? *input.distances : own_cache_;
   distances_.reserve(input.instance.size());
   try {
@@ -51,8 +55,12 @@ LowLevelResult SolveSession::plan(AgentId a, const ConstraintTable& table,
     return stopped;
   }
   const auto t0 = std::chrono::steady_clock::now();
-  LowLevelResult r = astar_.search(input_.instance.roadmap(a), input_.instance.agents[a].start,
-                                   *distances_[a], table, input_.termination, avoid);
+  const Roadmap& roadmap = input_.instance.roadmap(a);
+  const VertexId start = input_.instance.agents[a].start;
+  LowLevelResult r =
+      kind_ == LowLevelKind::Sipp
+          ? sipp_.search(roadmap, start, *distances_[a], table, input_.termination, avoid)
+          : astar_.search(roadmap, start, *distances_[a], table, input_.termination, avoid);
   stats_.low_level_s +=
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ++stats_.ll_searches;
@@ -72,6 +80,16 @@ SolveResult SolveSession::finish(SolveStatus status, Solution solution) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   r.stats = stats_;
   return r;
+}
+
+LowLevelKind parseLowLevel(const std::string& key, const std::string& value) {
+  if (value == "astar") return LowLevelKind::AStar;
+  if (value == "sipp") return LowLevelKind::Sipp;
+  throw InputError("parameter '" + key + "': expected astar or sipp, got '" + value + "'");
+}
+
+const char* lowLevelName(LowLevelKind kind) noexcept {
+  return kind == LowLevelKind::Sipp ? "sipp" : "astar";
 }
 
 std::uint64_t parseUnsigned(const std::string& key, const std::string& value) {

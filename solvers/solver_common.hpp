@@ -11,6 +11,7 @@
 #include "mrmp/params.hpp"
 #include "mrmp/solve_result.hpp"
 #include "mrmp/termination.hpp"
+#include "mrmp/solvers/sipp.hpp"
 #include "mrmp/solvers/solver.hpp"
 #include "mrmp/solvers/space_time_astar.hpp"
 
@@ -19,8 +20,8 @@ namespace mrmp {
 /// The status a stopped search reports for a stop reason.
 SolveStatus statusFor(StopReason reason) noexcept;
 
-/// Per-solve state every solver needs: distance tables, one low-level search and the stats
-/// with their timers.
+/// Per-solve state every solver needs: distance tables, one low-level search (SpaceTimeAStar or
+/// Sipp, as LowLevelParams::kind says) and the stats with their timers.
 ///
 /// The distance tables are built (or taken from the input's cache) on construction, checking
 /// the input's termination: when it fires first, the remaining tables are not built, stopped()
@@ -63,7 +64,9 @@ class SolveSession {
 
  private:
   const SolveInput& input_;
+  LowLevelKind kind_;
   SpaceTimeAStar astar_;
+  Sipp sipp_;
   DistanceCache own_cache_;
   std::vector<std::shared_ptr<const DistanceTable>> distances_;  // fewer than agents: stopped
   StopReason stopped_ = StopReason::None;
@@ -71,6 +74,10 @@ class SolveSession {
   std::chrono::steady_clock::time_point start_;
 };
 
+/// Reads a low-level search kind ("astar" or "sipp"); throws InputError naming the key.
+LowLevelKind parseLowLevel(const std::string& key, const std::string& value);
+/// The parameter value of a low-level search kind: "astar" or "sipp".
+const char* lowLevelName(LowLevelKind kind) noexcept;
 /// Reads an unsigned integer parameter; throws InputError naming the key.
 std::uint64_t parseUnsigned(const std::string& key, const std::string& value);
 /// Reads a boolean parameter ("true/false/1/0/yes/no"); throws InputError naming the key.

@@ -15,9 +15,16 @@
 
 namespace mrmp {
 
+/// Which low-level search a solver runs (both find paths of the same, optimal cost).
+enum class LowLevelKind : std::uint8_t {
+  AStar,  ///< SpaceTimeAStar: states (vertex, time)
+  Sipp,   ///< Sipp: states (vertex, safe interval); far fewer states where agents must wait
+};
+
 /// Parameters of the low-level search.
 struct LowLevelParams {
-  std::uint64_t max_expansions = 0;  ///< per search; 0 = unlimited
+  std::uint64_t max_expansions = 0;         ///< per search; 0 = unlimited
+  LowLevelKind kind = LowLevelKind::AStar;  ///< the search SolveSession runs
 };
 
 /// Outcome of one low-level search.

@@ -3,3 +3,4 @@ mrmp_add_test(solvers_study_sample_test SOURCES study_sample_test.cpp LIBS mrmp:
 mrmp_add_test(solvers_space_time_astar_test SOURCES space_time_astar_test.cpp LIBS mrmp::solvers)
 mrmp_add_test(solvers_team_view_test SOURCES team_view_test.cpp LIBS mrmp::envs mrmp::solvers)
 mrmp_add_test(solvers_termination_test SOURCES termination_test.cpp LIBS mrmp::envs mrmp::solvers)
+mrmp_add_test(solvers_sipp_test SOURCES sipp_test.cpp LIBS mrmp::roadmaps mrmp::solvers)

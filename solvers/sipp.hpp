@@ -1,0 +1,111 @@
+#pragma once
+/// \file
+/// Safe-interval path planning: the low-level search over (vertex, safe interval).
+
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "mrmp/path.hpp"
+#include "mrmp/roadmap.hpp"
+#include "mrmp/solvers/conflict_avoidance_table.hpp"
+#include "mrmp/solvers/constraint_table.hpp"
+#include "mrmp/solvers/detail/flat_hash.hpp"
+#include "mrmp/solvers/distance_table.hpp"
+#include "mrmp/solvers/space_time_astar.hpp"
+#include "mrmp/termination.hpp"
+
+namespace mrmp {
+
+/// SIPP: Phillips, Likhachev, "SIPP: Safe interval path planning for dynamic environments",
+/// ICRA 2011, on any roadmap with integer edge durations and a ConstraintTable; with a
+/// ConflictAvoidanceTable, the soft-constraint intervals of SIPPS (Li, Chen, Harabor, Stuckey,
+/// Koenig, "MAPF-LNS2: Fast repairing for multi-agent path finding via large neighborhood
+/// search", AAAI 2022).
+///
+/// A safe interval of a vertex is a maximal run of times at which the agent may be there and
+/// may wait from each time to the next: the table's vertex entries cut it out, its wait entries
+/// split it. States are (vertex, safe interval) with the earliest arrival time; an edge of
+/// duration d may be started at t iff the table allows it (ConstraintTable::edgeForbidden), and
+/// a successor is generated for every safe interval of the edge's target it can reach, at its
+/// earliest arrival. Since the agent may wait anywhere inside an interval, the earliest arrival
+/// dominates later ones, so the search is exactly optimal: its paths cost the same as
+/// SpaceTimeAStar's for the same query (same cost function, same heuristic, same goal rule: a
+/// path ends only when nothing forbids staying at the goal forever). Equal-f ties that would
+/// hide an earlier arrival are resolved by reopening a state reached earlier than when it was
+/// expanded.
+///
+/// After the table's lastTime() (and the avoidance table's) nothing depends on time; a vertex
+/// where waiting is forbidden from some time on gets one interval per time up to there, then a
+/// single "pass through only" interval for all later times (an earlier arrival there dominates:
+/// the future is the same), so the number of states is finite and a query without a solution
+/// returns NoPath.
+///
+/// Tie-breaking: with an avoidance table, intervals are further split wherever its counts at
+/// the vertex change (SIPPS's soft intervals; consecutive pieces are joined by waiting), and a
+/// state carries the conflicts counted along its waits and moves; among states of equal f the
+/// fewer conflicts go first, then the deeper, then the newer. Unlike SpaceTimeAStar this does
+/// not always find the path with the fewest conflicts among the optimal ones (an edge's soft
+/// conflicts at the earliest departure are not traded for a later departure inside the same
+/// interval); costs are unaffected.
+///
+/// Deadlines and stop flags are checked every 256 expansions; LowLevelParams::max_expansions
+/// bounds the expansions. One object can run many searches; it keeps its buffers.
+class Sipp {
+ public:
+  explicit Sipp(const LowLevelParams& params = {}) : params_(params) {}
+
+  /// Finds a path on `roadmap` from `start` to `distances.goal()` that respects `table`,
+  /// breaking ties with `avoid` when given (same contract as SpaceTimeAStar::search).
+  LowLevelResult search(const Roadmap& roadmap, VertexId start, const DistanceTable& distances,
+                        const ConstraintTable& table, const Termination& termination,
+                        const ConflictAvoidanceTable* avoid = nullptr);
+
+ private:
+  struct Interval {
+    Timestep lo, hi;               // hi == kNever: unbounded
+    std::uint32_t step_conflicts;  // avoidance-table count of one wait inside the interval
+    bool can_wait;                 // false: the agent must leave at its arrival time
+    bool joins_next;               // the next interval of the vertex follows by waiting
+  };
+  struct Span {
+    std::uint32_t begin, end;  // the vertex's intervals, by increasing time
+  };
+  struct Node {
+    VertexId vertex;
+    EdgeId edge;  // the edge that led here, kNoEdge for the root or a wait into this interval
+    Timestep time;
+    std::uint32_t interval;
+    std::uint32_t parent;
+    std::uint32_t conflicts;
+  };
+  struct OpenEntry {
+    Timestep f;
+    std::uint32_t conflicts;
+    Timestep h;
+    std::uint32_t node;
+  };
+
+  void indexTable(const ConstraintTable& table);
+  std::pair<const std::uint64_t*, const std::uint64_t*> timedOf(std::uint32_t key) const;
+  Timestep permanentFrom(std::uint32_t key) const;
+  Span intervalsOf(VertexId v);
+  Timestep earliestDeparture(EdgeId e, Timestep from, Timestep to) const;
+
+  LowLevelParams params_;
+  const ConstraintTable* table_ = nullptr;
+  const ConflictAvoidanceTable* avoid_ = nullptr;
+  Timestep horizon_ = 0;              // from here on nothing depends on time
+  std::vector<std::uint64_t> timed_;  // (kind|id) << 32 | time, sorted
+  detail::FlatMap64 permanent_;       // kind|id -> first time
+  detail::FlatMap64 span_of_;         // vertex -> index into spans_
+  std::vector<Span> spans_;
+  std::vector<Interval> intervals_;
+  std::vector<std::uint32_t> best_;  // interval -> its current node
+  std::vector<Node> nodes_;
+  std::vector<char> closed_;
+  std::vector<OpenEntry> open_;
+  std::vector<Timestep> cuts_;
+};
+
+}  // namespace mrmp
