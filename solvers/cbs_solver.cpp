@@ -1,30 +1,56 @@
 #include "mrmp/solvers/cbs_solver.hpp"
 
 #include <algorithm>
+#include <memory>
 #include <numeric>
 #include <queue>
 
 #include "mrmp/constraint.hpp"
+#include "mrmp/solvers/cbs_heuristic.hpp"
 #include "mrmp/solvers/solver_common.hpp"
 #include "mrmp/solvers/team_view.hpp"
 
 namespace mrmp {
 
 CbsSolver::Params CbsSolver::Params::fromList(const ParamList& list) {
-  rejectUnknown("cbs", list, {"ll_max_expansions", "hl_conflict_ties", "ll_cat"});
-  Params p;
+  return fromList(list, Params{}, "cbs");
+}
+
+CbsSolver::Params CbsSolver::Params::fromList(const ParamList& list, const Params& defaults,
+                                              const std::string& solver) {
+  rejectUnknown(solver, list,
+                {"ll_max_expansions", "hl_conflict_ties", "ll_cat", "prioritize_conflicts",
+                 "bypass", "heuristic"});
+  Params p = defaults;
   for (const auto& [k, v] : list) {
     if (k == "ll_max_expansions") p.low_level.max_expansions = parseUnsigned(k, v);
     if (k == "hl_conflict_ties") p.conflict_ties = parseBool(k, v);
     if (k == "ll_cat") p.avoidance_table = parseBool(k, v);
+    if (k == "prioritize_conflicts") p.prioritize_conflicts = parseBool(k, v);
+    if (k == "bypass") p.bypass = parseBool(k, v);
+    if (k == "heuristic") p.heuristic = parseCbsHeuristic(k, v);
   }
   return p;
 }
 
+CbsSolver::Params CbsSolver::Params::cbsh() {
+  Params p;
+  p.prioritize_conflicts = true;
+  p.bypass = true;
+  p.heuristic = CbsHeuristic::Dg;
+  return p;
+}
+
 ParamList CbsSolver::Params::toList() const {
-  return {{"ll_max_expansions", std::to_string(low_level.max_expansions)},
-          {"hl_conflict_ties", conflict_ties ? "true" : "false"},
-          {"ll_cat", avoidance_table ? "true" : "false"}};
+  ParamList list{{"ll_max_expansions", std::to_string(low_level.max_expansions)},
+                 {"hl_conflict_ties", conflict_ties ? "true" : "false"},
+                 {"ll_cat", avoidance_table ? "true" : "false"}};
+  // The improvements only when on: vanilla CBS keeps the parameter text (and the result rows'
+  // series keys) it always had.
+  if (prioritize_conflicts) list.emplace_back("prioritize_conflicts", "true");
+  if (bypass) list.emplace_back("bypass", "true");
+  if (heuristic != CbsHeuristic::None) list.emplace_back("heuristic", toString(heuristic));
+  return list;
 }
 
 namespace {
@@ -33,24 +59,36 @@ constexpr std::uint32_t kNoParent = std::uint32_t(-1);
 
 // A constraint-tree node: the constraint added over its parent and the replanned path, with
 // the earliest conflict of every pair of agents in conflict (kept until the node is expanded:
-// a child's list is its parent's with the replanned agent's pairs recomputed).
+// a child's list is its parent's with the replanned agent's pairs recomputed). `adopted` holds
+// the paths a bypass gave the node (agent, pool index), later ones overriding earlier ones.
 struct Node {
   std::uint32_t parent;
   Constraint constraint;  // unused at the root
   std::uint32_t path;     // index into the path pool (agent = constraint.agent)
   long long cost;
+  long long f;  // cost + h as far as known
   std::vector<Conflict> conflicts;
+  std::vector<std::pair<AgentId, std::uint32_t>> adopted;
+  bool h_known = false;
 };
 
 struct Frontier {
-  long long cost;
+  long long f;
   std::uint32_t conflicts;
   std::uint32_t node;
   bool operator<(const Frontier& o) const {  // priority_queue: largest first
-    if (cost != o.cost) return cost > o.cost;
+    if (f != o.f) return f > o.f;
     if (conflicts != o.conflicts) return conflicts > o.conflicts;
     return node < o.node;
   }
+};
+
+// A child made while expanding a node, added once the expansion has not bypassed.
+struct Child {
+  Constraint constraint;
+  std::uint32_t path;
+  long long cost;
+  std::vector<Conflict> conflicts;
 };
 
 }  // namespace
@@ -97,7 +135,8 @@ SolveResult CbsSolver::solve(const SolveInput& input) {
     return 0;
   });
   const auto root_count = std::uint32_t(root_conflicts.size());
-  nodes.push_back(Node{kNoParent, Constraint{}, 0, root_cost, std::move(root_conflicts)});
+  nodes.push_back(
+      Node{kNoParent, Constraint{}, 0, root_cost, root_cost, std::move(root_conflicts), {}});
   SolveStats& stats = session.stats();
   stats.hl_generated = 1;
 
@@ -110,79 +149,182 @@ SolveResult CbsSolver::solve(const SolveInput& input) {
   // empty open list proves nothing.
   bool cut = false;
 
-  // The paths of node i: for each agent, the deepest replanned path on the way to the root.
+  // Agent a's constraints at node i: those of the nodes on the way to the root.
+  auto addConstraints = [&](AgentId a, std::uint32_t i, ConstraintTable& t) {
+    for (; i != 0; i = nodes[i].parent) {
+      if (nodes[i].constraint.agent == a) t.add(nodes[i].constraint, inst.roadmap(a));
+    }
+  };
+  // The paths of node i: for each agent, the latest path given to it on the way to the root
+  // (a bypass's adopted path is later than the node's own).
   auto collect = [&](std::uint32_t i) {
     std::fill(have.begin(), have.end(), 0);
     AgentId missing = n;
-    for (; i != 0 && missing > 0; i = nodes[i].parent) {
-      const AgentId a = nodes[i].constraint.agent;
+    auto take = [&](AgentId a, std::uint32_t path) {
       if (!have[a]) {
         have[a] = 1;
-        path_of[a] = nodes[i].path;
+        path_of[a] = path;
         --missing;
       }
+    };
+    for (; missing > 0; i = nodes[i].parent) {
+      const auto& adopted = nodes[i].adopted;
+      for (auto it = adopted.rbegin(); it != adopted.rend(); ++it) take(it->first, it->second);
+      if (i == 0) break;
+      take(nodes[i].constraint.agent, nodes[i].path);
     }
     for (AgentId a = 0; a < n; ++a) {
       if (!have[a]) path_of[a] = a;
     }
   };
 
+  // Conflict classification and the heuristic, from MDDs.
+  const bool reasoning = params_.prioritize_conflicts || params_.heuristic != CbsHeuristic::None;
+  std::unique_ptr<detail::CbsReasoner> reasoner;
+  if (reasoning) {
+    reasoner = std::make_unique<detail::CbsReasoner>(
+        inst, input.conflicts,
+        [&](AgentId a) -> const DistanceTable& { return session.distances(a); }, addConstraints);
+  }
+  std::vector<std::uint32_t> cnode_of(n);  // each agent's constraint node (cbs_heuristic.hpp)
+  std::vector<detail::Cardinality> classes;
+  auto findConstraintNodes = [&](std::uint32_t i) {
+    std::fill(have.begin(), have.end(), 0);
+    std::fill(cnode_of.begin(), cnode_of.end(), 0);
+    for (AgentId missing = n; i != 0 && missing > 0; i = nodes[i].parent) {
+      const AgentId a = nodes[i].constraint.agent;
+      if (!have[a]) {
+        have[a] = 1;
+        cnode_of[a] = i;
+        --missing;
+      }
+    }
+  };
+  auto classify = [&](const std::vector<Conflict>& conflicts) {
+    session.timeConflicts([&] {
+      classes.clear();
+      for (const Conflict& c : conflicts) {
+        classes.push_back(detail::CbsReasoner::classify(
+            c, reasoner->mdd(c.a, cnode_of[c.a], arrivalTime(solution[c.a])),
+            reasoner->mdd(c.b, cnode_of[c.b], arrivalTime(solution[c.b]))));
+      }
+      return 0;
+    });
+  };
+  // The conflict to split on: the first in time, or with prioritize_conflicts the first of the
+  // most cardinal ones.
+  auto choose = [&](const std::vector<Conflict>& conflicts) {
+    if (!params_.prioritize_conflicts) {
+      return &*std::min_element(conflicts.begin(), conflicts.end(), earlier);
+    }
+    std::size_t best = 0;
+    for (std::size_t i = 1; i < conflicts.size(); ++i) {
+      if (classes[i] < classes[best] ||
+          (classes[i] == classes[best] && earlier(conflicts[i], conflicts[best]))) {
+        best = i;
+      }
+    }
+    return &conflicts[best];
+  };
+
+  std::vector<Child> children;
   while (!open.empty()) {
     if (const StopReason why = input.termination.check(stats.hl_expanded);
         why != StopReason::None) {
       return session.finish(statusFor(why));
     }
-    const std::uint32_t id = open.top().node;
+    const Frontier top = open.top();
+    const std::uint32_t id = top.node;
     open.pop();
-    ++stats.hl_expanded;
     collect(id);
     for (AgentId a = 0; a < n; ++a) {
       if (current_of[a] != path_of[a]) solution[a] = pool[current_of[a] = path_of[a]];
       if (use_view) view.set(a, path_of[a], solution[a]);
     }
+    if (reasoning && !nodes[id].conflicts.empty()) {
+      reasoner->startNode();
+      findConstraintNodes(id);
+      classify(nodes[id].conflicts);
+      if (!nodes[id].h_known && params_.heuristic != CbsHeuristic::None) {
+        nodes[id].h_known = true;
+        const long long h = session.timeConflicts([&] {
+          return reasoner->heuristic(
+              params_.heuristic, nodes[id].conflicts, classes,
+              [&](AgentId a) { return cnode_of[a]; },
+              [&](AgentId a) { return arrivalTime(solution[a]); });
+        });
+        nodes[id].f = std::max(nodes[id].f, nodes[id].cost + h);
+        if (nodes[id].f > top.f) {  // no longer the best node: back to the open list
+          open.push({nodes[id].f, top.conflicts, id});
+          continue;
+        }
+      }
+    }
+    ++stats.hl_expanded;
     // The earliest conflict of the solution is the earliest of its pairs' earliest conflicts.
     std::vector<Conflict> node_conflicts = std::move(nodes[id].conflicts);
     if (node_conflicts.empty()) return session.finish(SolveStatus::Solved, std::move(solution));
-    const Conflict* conflict =
-        &*std::min_element(node_conflicts.begin(), node_conflicts.end(), earlier);
 
-    const bool motion = conflict->kind == ConflictKind::Motion;
-    const Constraint branches[2] = {
-        constraintFor(conflict->a, conflict->place_a, motion, conflict->t,
-                      inst.roadmap(conflict->a)),
-        constraintFor(conflict->b, conflict->place_b, motion, conflict->t,
-                      inst.roadmap(conflict->b)),
-    };
-    for (const Constraint& c : branches) {
-      const AgentId a = c.agent;
-      table.reset(inst.agents[a].goal);
-      table.add(c, inst.roadmap(a));
-      for (std::uint32_t i = id; i != 0; i = nodes[i].parent) {
-        if (nodes[i].constraint.agent == a) table.add(nodes[i].constraint, inst.roadmap(a));
-      }
-      if (use_view) view.suspend(a);
-      LowLevelResult r = session.plan(a, table, use_view ? view.avoidance(a) : nullptr);
-      if (use_view) view.resume(a);
-      if (r.status == LowLevelStatus::Stopped) {
-        return session.finish(statusFor(input.termination.check()));
-      }
-      if (r.status == LowLevelStatus::ExpansionLimit) cut = true;
-      if (r.status != LowLevelStatus::Found) continue;  // this branch has no solution
-      const long long cost = nodes[id].cost - arrivalTime(pool[path_of[a]]) + arrivalTime(r.path);
-      // The child's conflicts: the parent's without agent a's pairs, plus a's new ones.
-      std::vector<Conflict> child_conflicts;
-      session.timeConflicts([&] {
-        for (const Conflict& k : node_conflicts) {
-          if (k.a != a && k.b != a) child_conflicts.push_back(k);
+    // Split on a conflict; after a bypass, split the improved node again.
+    for (bool bypassed = true; bypassed;) {
+      bypassed = false;
+      children.clear();
+      const Conflict* conflict = choose(node_conflicts);
+      const bool motion = conflict->kind == ConflictKind::Motion;
+      const Constraint branches[2] = {
+          constraintFor(conflict->a, conflict->place_a, motion, conflict->t,
+                        inst.roadmap(conflict->a)),
+          constraintFor(conflict->b, conflict->place_b, motion, conflict->t,
+                        inst.roadmap(conflict->b)),
+      };
+      for (const Constraint& c : branches) {
+        const AgentId a = c.agent;
+        table.reset(inst.agents[a].goal);
+        table.add(c, inst.roadmap(a));
+        addConstraints(a, id, table);
+        if (use_view) view.suspend(a);
+        LowLevelResult r = session.plan(a, table, use_view ? view.avoidance(a) : nullptr);
+        if (use_view) view.resume(a);
+        if (r.status == LowLevelStatus::Stopped) {
+          return session.finish(statusFor(input.termination.check()));
         }
-        input.conflicts.conflictsWith(solution, a, r.path, child_conflicts);
-        return 0;
-      });
-      const auto count = std::uint32_t(child_conflicts.size());
-      pool.push_back(std::move(r.path));
+        if (r.status == LowLevelStatus::ExpansionLimit) cut = true;
+        if (r.status != LowLevelStatus::Found) continue;  // this branch has no solution
+        const long long cost = nodes[id].cost - arrivalTime(pool[path_of[a]]) + arrivalTime(r.path);
+        // The child's conflicts: the parent's without agent a's pairs, plus a's new ones.
+        std::vector<Conflict> child_conflicts;
+        session.timeConflicts([&] {
+          for (const Conflict& k : node_conflicts) {
+            if (k.a != a && k.b != a) child_conflicts.push_back(k);
+          }
+          input.conflicts.conflictsWith(solution, a, r.path, child_conflicts);
+          return 0;
+        });
+        pool.push_back(std::move(r.path));
+        const auto path = std::uint32_t(pool.size() - 1);
+        if (params_.bypass && cost == nodes[id].cost &&
+            child_conflicts.size() < node_conflicts.size()) {
+          // Same cost, fewer conflicts, and a path the node's own constraints allow: adopt it.
+          nodes[id].adopted.emplace_back(a, path);
+          path_of[a] = current_of[a] = path;
+          solution[a] = pool[path];
+          if (use_view) view.set(a, path, solution[a]);
+          node_conflicts = std::move(child_conflicts);
+          bypassed = true;
+          break;
+        }
+        children.push_back(Child{c, path, cost, std::move(child_conflicts)});
+      }
+      if (!bypassed) break;
+      if (node_conflicts.empty()) return session.finish(SolveStatus::Solved, std::move(solution));
+      if (reasoning) classify(node_conflicts);
+    }
+    for (Child& child : children) {
+      const auto count = std::uint32_t(child.conflicts.size());
+      const long long f = std::max(child.cost, nodes[id].f);
       nodes.push_back(
-          Node{id, c, std::uint32_t(pool.size() - 1), cost, std::move(child_conflicts)});
-      open.push({cost, params_.conflict_ties ? count : 0, std::uint32_t(nodes.size() - 1)});
+          Node{id, child.constraint, child.path, child.cost, f, std::move(child.conflicts), {}});
+      open.push({f, params_.conflict_ties ? count : 0, std::uint32_t(nodes.size() - 1)});
       ++stats.hl_generated;
     }
   }

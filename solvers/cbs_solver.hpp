@@ -20,8 +20,46 @@
 /// choices, so they never change the cost; each can be switched off ("hl_conflict_ties",
 /// "ll_cat").
 ///
+/// Improvements, each a parameter, all off by default (then the constraint trees are exactly
+/// those of the vanilla algorithm):
+/// - "prioritize_conflicts" (ICBS: Boyarski, Felner, Stern, Sharon, Tolpin, Betzalel, Shimony,
+///   "ICBS: Improved Conflict-Based Search Algorithm for Multi-Agent Pathfinding", IJCAI 2015):
+///   each agent's MDD of its optimal paths under its constraints (solvers/mdd.hpp) tells whether
+///   a conflict is cardinal (both children cost more: for both agents the constrained place -
+///   vertex, edge interior, wait or edge sub-step - is the only place of its MDD level),
+///   semi-cardinal (one child) or neither; the node splits on a cardinal conflict first, then
+///   semi-cardinal, then the first in time. Only the earliest conflict of each pair of agents is
+///   known (what the conflict checker reports), so a pair's later cardinal conflict is not seen.
+/// - "bypass" (ICBS): a child whose replanned path keeps the node's cost with fewer conflicting
+///   pairs gives its path to the node instead of being added; the node then splits again.
+/// - "heuristic" = none | cg | dg: f = g + h with an admissible h from the node's conflicts
+///   (solvers/cbs_heuristic.hpp): cg, the minimum vertex cover of the cardinal-conflict graph
+///   (Felner, Li, Boyarski, Ma, Cohen, Kumar, Koenig, "Adding Heuristics to Conflict-Based
+///   Search for Multi-Agent Path Finding", ICAPS 2018); dg, that of the dependency graph, where
+///   two agents depend when no pair of their MDDs' paths is conflict-free under the conflict
+///   model (Li, Felner, Boyarski, Ma, Koenig, "Improved Heuristics for Multi-Agent Path Finding
+///   with Conflict-Based Search", IJCAI 2019). Each unit of cover is one timestep: a cardinal or
+///   dependent pair makes at least one of its agents arrive later. h is computed when a node is
+///   first taken from the open list; a node whose f rises goes back (children start from their
+///   parent's f, which is admissible as their solutions are a subset of the parent's).
+///
+/// Not implemented: the weighted dependency graph (WDG: two-agent CBS lower bounds per pair;
+/// it needs a CBS run seeded with both agents' constraints), disjoint splitting (Li et al. 2019:
+/// with conflicts between different places, the positive constraint "a must be at place_a"
+/// does not imply that b must avoid place_b, so each branch must carry the other agent's whole
+/// set of conflicting places - not done), target reasoning (Li et al. 2021: its length
+/// constraints need a conflict at an agent's goal after its arrival, plus a low level that can
+/// plan with "stay off the goal until t" - left out), and rectangle / corridor symmetry
+/// reasoning, which is specific to 4-connected unit grids with vertex and swap conflicts, not
+/// our roadmaps and footprint conflicts.
+///
+/// Registry name "cbsh": this class with prioritize_conflicts, bypass and heuristic=dg, the
+/// best combination measured on MovingAI instances (random-32-32-10, room-32-32-4,
+/// maze-32-32-2; r = 1 and 2).
+///
 /// Guarantees: optimal (minimum sum of costs) under the conflict model, and complete for
-/// solvable instances given enough time (with "ll_max_expansions" = 0).
+/// solvable instances given enough time (with "ll_max_expansions" = 0), with or without the
+/// improvements.
 ///
 /// Status: `solved`; `infeasible` when a goal is unreachable from its start, or when the
 /// constraint tree runs out of nodes (a proof that no solution exists under the conflict model;
@@ -30,12 +68,15 @@
 /// "ll_max_expansions" (the tree was not searched completely); `timeout`, `node_limit`,
 /// `interrupted` from the Termination.
 
+#include <string>
+
+#include "mrmp/solvers/cbs_heuristic.hpp"
 #include "mrmp/solvers/solver.hpp"
 #include "mrmp/solvers/space_time_astar.hpp"
 
 namespace mrmp {
 
-/// CBS (registry name "cbs").
+/// CBS (registry names "cbs" and, with the improvements on, "cbsh").
 class CbsSolver : public Solver {
  public:
   /// Parameters of CBS.
@@ -43,22 +84,34 @@ class CbsSolver : public Solver {
     LowLevelParams low_level;     ///< "ll_max_expansions"
     bool conflict_ties = true;    ///< "hl_conflict_ties": equal-cost nodes by conflicting pairs
     bool avoidance_table = true;  ///< "ll_cat": low-level ties by conflicts with other paths
+    bool prioritize_conflicts = false;            ///< "prioritize_conflicts": cardinal first
+    bool bypass = false;                          ///< "bypass": adopt equal-cost better paths
+    CbsHeuristic heuristic = CbsHeuristic::None;  ///< "heuristic": none, cg or dg
 
     /// Reads key/value pairs; throws InputError for an unknown key or a bad value.
     static Params fromList(const ParamList& list);
-    /// The parameters as key/value pairs.
+    /// Reads key/value pairs over `defaults`; throws InputError for an unknown key or a bad
+    /// value, naming `solver`.
+    static Params fromList(const ParamList& list, const Params& defaults,
+                           const std::string& solver);
+    /// The defaults of "cbsh": prioritize_conflicts, bypass, heuristic=dg.
+    static Params cbsh();
+    /// The parameters as key/value pairs; the improvements are listed only when on.
     ParamList toList() const;
   };
 
   CbsSolver() = default;
-  explicit CbsSolver(const Params& params) : params_(params) {}
+  /// A CBS with `params`, reporting `name` as its registry name.
+  explicit CbsSolver(const Params& params, std::string name = "cbs")
+      : params_(params), name_(std::move(name)) {}
 
-  std::string name() const override { return "cbs"; }
+  std::string name() const override { return name_; }
   ParamList params() const override { return params_.toList(); }
   SolveResult solve(const SolveInput& input) override;
 
  private:
   Params params_;
+  std::string name_ = "cbs";
 };
 
 }  // namespace mrmp

@@ -41,6 +41,8 @@ class SolveSession {
   bool goalsReachable(std::string* unreachable) const;
   /// Why building the distance tables stopped, or StopReason::None when they are all built.
   StopReason stopped() const noexcept { return stopped_; }
+  /// Agent a's distance table; only when stopped() is StopReason::None.
+  const DistanceTable& distances(AgentId a) const noexcept { return *distances_[a]; }
 
   /// Runs the low-level search for agent a against `table` (which must be reset to a's goal),
   /// breaking ties with `avoid` when given. Stopped without searching when stopped().

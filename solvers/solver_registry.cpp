@@ -20,9 +20,16 @@ std::unique_ptr<Solver> make(const ParamList& params) {
   return std::make_unique<S>(S::Params::fromList(params));
 }
 
+std::unique_ptr<Solver> makeCbsh(const ParamList& params) {
+  return std::make_unique<CbsSolver>(
+      CbsSolver::Params::fromList(params, CbsSolver::Params::cbsh(), "cbsh"), "cbsh");
+}
+
 // One line per solver: adding a solver is a new file and a line here.
 const Entry kSolvers[] = {
     {"cbs", "Conflict-Based Search, motion constraints (optimal)", &make<CbsSolver>},
+    {"cbsh", "CBS with conflict prioritisation, bypass and the DG heuristic (optimal)",
+     &makeCbsh},
     {"cbswp", "CBS with priorities: best-first priority search (aggressive constraints)",
      &make<CbswpSolver>},
     {"pbs", "Priority-Based Search: depth-first priority search", &make<PbsSolver>},

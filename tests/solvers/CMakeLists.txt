@@ -4,3 +4,5 @@ mrmp_add_test(solvers_space_time_astar_test SOURCES space_time_astar_test.cpp LI
 mrmp_add_test(solvers_team_view_test SOURCES team_view_test.cpp LIBS mrmp::envs mrmp::solvers)
 mrmp_add_test(solvers_termination_test SOURCES termination_test.cpp LIBS mrmp::envs mrmp::solvers)
 mrmp_add_test(solvers_sipp_test SOURCES sipp_test.cpp LIBS mrmp::roadmaps mrmp::solvers)
+mrmp_add_test(solvers_mdd_test SOURCES mdd_test.cpp LIBS mrmp::solvers)
+mrmp_add_test(solvers_cbs_improvements_test SOURCES cbs_improvements_test.cpp LIBS mrmp::envs mrmp::solvers)

@@ -1,0 +1,276 @@
+// CBS's improvements (conflict prioritisation, bypass, CG/DG heuristics) and "cbsh": optimal
+// costs equal to vanilla CBS on random instances of every representation (grids at r = 1 and
+// 2, a PRM with edges of several timesteps), solutions checked by the independent validator,
+// fewer constraint-tree nodes where the improvements must help, and the vertex cover.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <random>
+
+#include "mrmp/envs/problem.hpp"
+#include "mrmp/error.hpp"
+#include "mrmp/solvers/cbs_heuristic.hpp"
+#include "mrmp/solvers/solver_registry.hpp"
+#include "mrmp/validate.hpp"
+
+namespace mrmp {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Cells {
+  int sx, sy, gx, gy;
+};
+
+GridMap parseRows(const std::vector<std::string>& rows) {
+  GridMap m(int(rows[0].size()), int(rows.size()));
+  for (int y = 0; y < m.height(); ++y) {
+    for (int x = 0; x < m.width(); ++x) m.setBlocked(x, y, rows[y][x] == '@');
+  }
+  return m;
+}
+
+Problem gridProblem(const GridMap& map, int r, const std::vector<Cells>& agents) {
+  GridSettings settings;
+  settings.resolution = r;
+  auto setting = buildGridSetting(map, settings);
+  Scenario scen;
+  scen.file = "test.scen";
+  for (const Cells& c : agents) {
+    ScenarioEntry e;
+    e.map_width = map.width();
+    e.map_height = map.height();
+    e.start_x = c.sx;
+    e.start_y = c.sy;
+    e.goal_x = c.gx;
+    e.goal_y = c.gy;
+    e.line = int(scen.entries.size()) + 2;
+    scen.entries.push_back(e);
+  }
+  return buildGridProblem(setting, scen, int(agents.size()));
+}
+
+// Discs on a PRM of a small map (R2, edges of 1 to 3 timesteps).
+Problem prmProblem(const GridMap& map, const std::vector<Cells>& agents, std::uint64_t seed) {
+  ProblemSpec spec;
+  spec.name = "prm";
+  spec.workspace.map = std::make_shared<const GridMap>(map);
+  spec.workspace.map_file = "test.map";
+  spec.rotation = false;
+  spec.roadmap.kind = RoadmapKind::Prm;
+  spec.roadmap.vertices = 40;
+  spec.roadmap.k = 6;
+  spec.roadmap.seed = seed;
+  spec.roadmap.speed = 0.6;
+  for (const Cells& c : agents) {
+    AgentSpec a;
+    a.name = "r" + std::to_string(spec.agents.size());
+    a.robot.urdf = (fs::path(MRMP_SOURCE_DIR) / "robots/models/disc.urdf").string();
+    a.start = {c.sx + 0.5, c.sy + 0.5};
+    a.goal = {c.gx + 0.5, c.gy + 0.5};
+    spec.agents.push_back(a);
+  }
+  return buildProblem(spec);
+}
+
+SolveResult solveWith(const std::string& solver, const Problem& p, const ParamList& params = {},
+                      double seconds = 20) {
+  auto s = makeSolver(solver, params);
+  Termination term = Termination::after(seconds);
+  return s->solve(SolveInput{p.instance, *p.conflicts, term, nullptr});
+}
+
+// Every option alone, the combinations, and cbsh.
+struct Variant {
+  std::string solver;
+  ParamList params;
+};
+std::vector<Variant> variants() {
+  return {{"cbs", {{"prioritize_conflicts", "true"}}},
+          {"cbs", {{"bypass", "true"}}},
+          {"cbs", {{"heuristic", "cg"}}},
+          {"cbs", {{"heuristic", "dg"}}},
+          {"cbs", {{"prioritize_conflicts", "true"}, {"bypass", "true"}}},
+          {"cbs", {{"prioritize_conflicts", "true"}, {"heuristic", "cg"}}},
+          {"cbs", {{"bypass", "true"}, {"heuristic", "dg"}}},
+          {"cbs", {{"prioritize_conflicts", "true"}, {"bypass", "true"}, {"heuristic", "cg"}}},
+          {"cbsh", {}}};
+}
+
+std::string describe(const Variant& v) {
+  std::string s = v.solver;
+  for (const auto& [k, val] : v.params) s += " " + k + "=" + val;
+  return s;
+}
+
+// Random instances: every variant solves what vanilla CBS solves, at its cost, validly.
+// Returns the number of instances compared.
+template <class Make>
+int compareOnRandomInstances(std::uint64_t seed, int trials, int w, int h, int obstacles,
+                             int agents, Make make) {
+  std::mt19937_64 rng(seed);
+  int compared = 0;
+  for (int trial = 0; trial < trials; ++trial) {
+    GridMap map(w, h);
+    for (int k = 0; k < obstacles; ++k) map.setBlocked(int(rng() % w), int(rng() % h));
+    std::vector<std::pair<int, int>> free_cells;
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) {
+        if (map.passable(x, y)) free_cells.emplace_back(x, y);
+      }
+    }
+    if (int(free_cells.size()) < 2 * agents) continue;
+    std::shuffle(free_cells.begin(), free_cells.end(), rng);
+    std::vector<Cells> cells;
+    for (int a = 0; a < agents; ++a) {
+      cells.push_back({free_cells[a].first, free_cells[a].second, free_cells[agents + a].first,
+                       free_cells[agents + a].second});
+    }
+    Problem p;
+    try {
+      p = make(map, cells, trial);
+    } catch (const InputError&) {
+      continue;  // an unreachable goal or a start off the roadmap: not a test instance
+    }
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    const SolveResult vanilla = solveWith("cbs", p, {}, 2);
+    if (!vanilla.solved()) continue;  // unsolvable, or too hard for a unit test
+    const long long optimum = sumOfCosts(vanilla.solution);
+    for (const Variant& v : variants()) {
+      SCOPED_TRACE(describe(v));
+      const SolveResult r = solveWith(v.solver, p, v.params);
+      EXPECT_TRUE(r.solved()) << toString(r.status);
+      if (!r.solved()) continue;
+      const ValidationResult valid = validateSolution(p.instance, r.solution, *p.geometry);
+      EXPECT_TRUE(valid.valid) << valid.violation;
+      EXPECT_EQ(sumOfCosts(r.solution), optimum);
+    }
+    ++compared;
+  }
+  return compared;
+}
+
+TEST(CbsImprovements, OptimalOnRandomGridsAtResolutionOne) {
+  const int compared = compareOnRandomInstances(
+      11, 40, 6, 5, 6, 5,
+      [](const GridMap& m, const std::vector<Cells>& c, int) { return gridProblem(m, 1, c); });
+  EXPECT_GE(compared, 25);
+}
+
+TEST(CbsImprovements, OptimalOnRandomGridsAtResolutionTwo) {
+  // At r = 2 agents conflict on different vertices whose footprints overlap.
+  const int compared = compareOnRandomInstances(
+      12, 30, 4, 4, 2, 3,
+      [](const GridMap& m, const std::vector<Cells>& c, int) { return gridProblem(m, 2, c); });
+  EXPECT_GE(compared, 15);
+}
+
+TEST(CbsImprovements, OptimalOnASmallPrmWithLongEdges) {
+  const int compared = compareOnRandomInstances(
+      13, 16, 6, 6, 4, 4, [](const GridMap& m, const std::vector<Cells>& c, int trial) {
+        return prmProblem(m, c, std::uint64_t(trial) + 1);
+      });
+  EXPECT_GE(compared, 6);
+}
+
+TEST(CbsImprovements, HeuristicsSeeDisjointCardinalConflictsAtTheRoot) {
+  // Two crossings of one-cell corridors, two agents each, both at the centre at time 1: two
+  // cardinal conflicts, each costing one timestep. CG and DG give the root h = 2, so the
+  // expansion of the second child of cost + 1 is saved.
+  const GridMap map = parseRows({"@.@@@.@", "...@...", "@.@@@.@"});
+  const Problem p = gridProblem(map, 1, {{0, 1, 2, 1}, {1, 0, 1, 2}, {4, 1, 6, 1}, {5, 0, 5, 2}});
+  const SolveResult vanilla = solveWith("cbs", p);
+  ASSERT_TRUE(vanilla.solved());
+  EXPECT_EQ(sumOfCosts(vanilla.solution), 10);
+  EXPECT_EQ(vanilla.stats.hl_expanded, 4u);
+  for (const Variant& v : variants()) {
+    SCOPED_TRACE(describe(v));
+    const SolveResult r = solveWith(v.solver, p, v.params);
+    ASSERT_TRUE(r.solved());
+    EXPECT_EQ(sumOfCosts(r.solution), 10);
+    EXPECT_LE(r.stats.hl_expanded, vanilla.stats.hl_expanded);
+  }
+  for (const char* h : {"cg", "dg"}) {
+    EXPECT_EQ(solveWith("cbs", p, {{"heuristic", h}}).stats.hl_expanded, 3u) << h;
+  }
+  EXPECT_EQ(solveWith("cbsh", p).stats.hl_expanded, 3u);
+}
+
+TEST(CbsImprovements, CardinalConflictsFirstSaveNodes) {
+  // Left: two agents crossing a 3x3 room diagonally meet at its centre at time 2 (non-cardinal:
+  // either may take another shortest path). Right: two agents meet at time 3 at the crossing of
+  // two corridors (cardinal). Splitting on the earlier conflict first needs a node more. The
+  // low level's avoidance table is off: with it the root's paths avoid the first conflict.
+  const GridMap map = parseRows({"...@@@@.@@@", "...@@@@.@@@", "...@@@@.@@@", "@@@@.......",
+                                 "@@@@@@@.@@@", "@@@@@@@.@@@", "@@@@@@@.@@@"});
+  const Problem p = gridProblem(map, 1, {{0, 0, 2, 2}, {2, 0, 0, 2}, {4, 3, 10, 3}, {7, 0, 7, 6}});
+  const SolveResult vanilla = solveWith("cbs", p, {{"ll_cat", "false"}});
+  const SolveResult first =
+      solveWith("cbs", p, {{"ll_cat", "false"}, {"prioritize_conflicts", "true"}});
+  ASSERT_TRUE(vanilla.solved());
+  ASSERT_TRUE(first.solved());
+  EXPECT_EQ(sumOfCosts(vanilla.solution), 21);
+  EXPECT_EQ(sumOfCosts(first.solution), 21);
+  EXPECT_EQ(vanilla.stats.hl_expanded, 4u);
+  EXPECT_EQ(first.stats.hl_expanded, 3u);
+}
+
+TEST(CbsImprovements, ParametersAreParsedAndRecorded) {
+  auto plain = makeSolver("cbs");
+  // Off by default, and then not listed: vanilla CBS keeps its parameter text.
+  const ParamList base = plain->params();
+  for (const auto& [k, v] : base) {
+    EXPECT_TRUE(k != "prioritize_conflicts" && k != "bypass" && k != "heuristic") << k;
+  }
+  auto cbsh = makeSolver("cbsh");
+  EXPECT_EQ(cbsh->name(), "cbsh");
+  const ParamList params = cbsh->params();
+  auto has = [&](const ParamList& l, const std::string& k, const std::string& v) {
+    return std::find(l.begin(), l.end(), std::make_pair(k, v)) != l.end();
+  };
+  EXPECT_TRUE(has(params, "prioritize_conflicts", "true"));
+  EXPECT_TRUE(has(params, "bypass", "true"));
+  EXPECT_TRUE(has(params, "heuristic", "dg"));
+  const ParamList off = makeSolver("cbsh", {{"bypass", "false"}})->params();
+  EXPECT_FALSE(has(off, "bypass", "true"));
+  EXPECT_TRUE(has(makeSolver("cbs", {{"heuristic", "cg"}})->params(), "heuristic", "cg"));
+  try {
+    makeSolver("cbs", {{"heuristic", "wdgx"}});
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "parameter 'heuristic': expected none, cg or dg, got 'wdgx'");
+  }
+  try {
+    makeSolver("cbsh", {{"nope", "1"}});
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("solver cbsh: unknown parameter 'nope'", 0), 0u)
+        << e.what();
+  }
+}
+
+TEST(CbsImprovements, MinimumVertexCoverMatchesBruteForce) {
+  std::mt19937_64 rng(5);
+  for (int trial = 0; trial < 200; ++trial) {
+    const int n = 2 + int(rng() % 8);
+    std::vector<std::pair<AgentId, AgentId>> edges;
+    for (int u = 0; u < n; ++u) {
+      for (int v = u + 1; v < n; ++v) {
+        if (rng() % 3 == 0) edges.push_back({AgentId(u), AgentId(v)});
+      }
+    }
+    long long best = n;
+    for (std::uint32_t mask = 0; mask < (1u << n); ++mask) {
+      bool cover = true;
+      for (const auto& [u, v] : edges) cover = cover && ((mask >> u & 1) || (mask >> v & 1));
+      if (cover) best = std::min<long long>(best, __builtin_popcount(mask));
+    }
+    EXPECT_EQ(detail::minimumVertexCover(edges), best) << "trial " << trial;
+    // A tiny budget still gives a lower bound.
+    EXPECT_LE(detail::minimumVertexCover(edges, 3), best);
+  }
+}
+
+}  // namespace
+}  // namespace mrmp
