@@ -19,11 +19,8 @@ constexpr double kAxisBelow = 28.0;                // x tick labels and the x la
 constexpr double kLegendRow = 11.0;
 constexpr double kMarkerRadius = 2.4;
 
-std::string fmt(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2f", v);
-  return buf;
-}
+// Coordinates and sizes in pt: hundredths are finer than print resolves.
+std::string fmt(double v) { return svgNumber(v, 2); }
 
 std::string tickLabel(double v) {
   char buf[32];
@@ -99,29 +96,6 @@ std::string dashAttr(const std::string& dash) {
 }
 
 }  // namespace
-
-std::string xmlEscape(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
 
 std::string svgMarker(Marker marker, double x, double y, double r, const std::string& color,
                       double opacity) {

@@ -12,6 +12,8 @@
 #include <utility>
 #include <vector>
 
+#include "mrmp/svg_text.hpp"
+
 namespace mrmp {
 
 /// How a data series is drawn.
@@ -86,9 +88,6 @@ class SvgPlot {
   std::vector<double> reference_y_;
   std::vector<PlotSeries> series_;
 };
-
-/// `text` with &, <, >, " escaped for XML.
-std::string xmlEscape(const std::string& text);
 
 /// SVG elements drawing `marker` centred at (x, y) with radius `r` (pt), in `color`.
 std::string svgMarker(Marker marker, double x, double y, double r, const std::string& color,

@@ -151,7 +151,7 @@ void writeHtmlAnimation(std::ostream& out, const Scene& scene, const HtmlOptions
   const double pad = std::max(w, h) * 0.02;
   const std::string view_box =
       num(-pad) + ' ' + num(-pad) + ' ' + num(w + 2 * pad) + ' ' + num(h + 2 * pad);
-  const std::string title = escapeXml(scene.title);
+  const std::string title = xmlEscape(scene.title);
   out << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
       << "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
       << "<title>" << title << "</title>\n"
@@ -196,7 +196,7 @@ void writeHtmlAnimation(std::ostream& out, const Scene& scene, const HtmlOptions
       << "<g id=\"conflicts\"></g></svg>\n</div>\n";
   out << "<div id=\"side\"><h2>Conflicts</h2><ol id=\"conflict-list\"></ol>";
   for (const RoadmapDrawing& r : scene.roadmaps) {
-    out << "<p>" << (r.label.empty() ? "roadmap" : escapeXml(r.label)) << ": " << r.edges
+    out << "<p>" << (r.label.empty() ? "roadmap" : xmlEscape(r.label)) << ": " << r.edges
         << " edges" << (r.segment_ends.empty() && r.edges > 0 ? " (too many to draw)" : "")
         << "</p>";
   }

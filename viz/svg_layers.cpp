@@ -61,43 +61,7 @@ std::string agentColour(std::size_t i) {
   return text;
 }
 
-std::string num(double v) {
-  if (!std::isfinite(v)) return "0";
-  char text[32];
-  std::snprintf(text, sizeof text, "%.4f", v);
-  std::string s = text;
-  s.erase(s.find_last_not_of('0') + 1);
-  if (s.back() == '.') s.pop_back();
-  if (s == "-0") s = "0";
-  return s;
-}
-
-std::string escapeXml(const std::string& text) {
-  std::string out;
-  out.reserve(text.size());
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&#39;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
+std::string num(double v) { return svgNumber(v, 4); }
 
 void writeObstacles(std::ostream& out, const Obstacles& obstacles) {
   out << "<g id=\"obstacles\" class=\"obstacles\">";
@@ -125,7 +89,7 @@ void writeRoadmaps(std::ostream& out, const Scene& scene, const SvgStyle& style,
     const RoadmapDrawing& r = scene.roadmaps[k];
     if (r.segment_ends.empty() && r.vertices.empty()) continue;
     const std::string colour = scene.roadmaps.size() > 1 ? agentColour(k + 7) : "#8a9bb0";
-    out << "<g class=\"roadmap-type\"><title>" << escapeXml(r.label.empty() ? "roadmap" : r.label)
+    out << "<g class=\"roadmap-type\"><title>" << xmlEscape(r.label.empty() ? "roadmap" : r.label)
         << ": " << r.vertices.size() << " vertices, " << r.edges << " edges</title>";
     const char* opacity = scene.roadmaps.size() > 1 ? "0.4" : "1";
     out << "<path fill=\"none\" stroke=\"" << colour << "\" stroke-opacity=\"" << opacity
@@ -172,14 +136,14 @@ void writeStartsAndGoals(std::ostream& out, const Scene& scene, const SvgStyle& 
     const std::string colour = agentColour(i);
     const Pose& goal = scene.configs[a.goal];
     const Pose& start = scene.configs[a.start];
-    out << "<g><title>" << escapeXml(a.name) << ": goal</title><polygon class=\"goal\" points=\""
+    out << "<g><title>" << xmlEscape(a.name) << ": goal</title><polygon class=\"goal\" points=\""
         << outlinePoints(scene.footprints[a.footprint]) << "\" transform=\"" << poseTransform(goal)
         << "\" fill=\"none\" stroke=\"" << colour << "\" stroke-width=\""
         << num(style.outline_width) << "\" stroke-dasharray=\"" << num(style.outline_width * 3)
         << "\"/></g>";
     out << "<circle class=\"start\" cx=\"" << num(start.x) << "\" cy=\"" << num(start.y)
         << "\" r=\"" << num(style.marker_size / 2) << "\" fill=\"" << colour << "\"><title>"
-        << escapeXml(a.name) << ": start</title></circle>";
+        << xmlEscape(a.name) << ": start</title></circle>";
   }
   out << "</g>\n";
 }

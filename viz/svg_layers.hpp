@@ -7,6 +7,7 @@
 #include <ostream>
 #include <string>
 
+#include "mrmp/svg_text.hpp"
 #include "mrmp/viz/scene.hpp"
 
 namespace mrmp::viz {
@@ -26,11 +27,8 @@ SvgStyle styleFor(const Scene& scene);
 /// Agent i's colour, "#rrggbb" (hues spread by the golden angle, so neighbours differ).
 std::string agentColour(std::size_t i);
 
-/// `v` with at most 4 decimals and no trailing zeros ("2", "0.25", "-1.5").
+/// `v` with at most 4 decimals and no trailing zeros ("2", "0.25", "-1.5"): svgNumber(v, 4).
 std::string num(double v);
-
-/// Text with &, <, >, " and ' escaped for XML.
-std::string escapeXml(const std::string& text);
 
 /// <g id="obstacles">: rectangles and polygons in one path.
 void writeObstacles(std::ostream& out, const Obstacles& obstacles);

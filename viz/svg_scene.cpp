@@ -34,7 +34,7 @@ void writeSvg(std::ostream& out, const Scene& scene, const SvgOptions& o) {
   out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << num((w + 2 * pad) * scale)
       << "\" height=\"" << num((h + 2 * pad) * scale) << "\" viewBox=\"" << num(-pad) << ' '
       << num(-pad) << ' ' << num(w + 2 * pad) << ' ' << num(h + 2 * pad) << "\">\n";
-  out << "<title>" << escapeXml(scene.title) << (scene.agents.empty() ? "" : " at time " + num(t))
+  out << "<title>" << xmlEscape(scene.title) << (scene.agents.empty() ? "" : " at time " + num(t))
       << "</title>\n";
   out << "<rect x=\"0\" y=\"0\" width=\"" << num(w) << "\" height=\"" << num(h)
       << "\" fill=\"#ffffff\" stroke=\"#2e3440\" stroke-width=\"" << num(std::max(w, h) / 400)
@@ -65,7 +65,7 @@ void writeSvg(std::ostream& out, const Scene& scene, const SvgOptions& o) {
     const AgentTrack& a = scene.agents[i];
     const bool hit = in_conflict[i];
     out << "<g class=\"agent\" data-agent=\"" << i << "\" transform=\""
-        << poseTransform(poseAt(scene, a, t)) << "\"><title>" << escapeXml(a.name)
+        << poseTransform(poseAt(scene, a, t)) << "\"><title>" << xmlEscape(a.name)
         << "</title><polygon points=\"" << outlinePoints(scene.footprints[a.footprint])
         << "\" fill=\"" << agentColour(i) << "\" fill-opacity=\"0.85\" stroke=\""
         << (hit ? "#e00000" : "#1b1f27") << "\" stroke-width=\""
@@ -79,7 +79,7 @@ void writeSvg(std::ostream& out, const Scene& scene, const SvgOptions& o) {
     out << "<circle class=\"conflict\" cx=\"" << num(c->where.x) << "\" cy=\"" << num(c->where.y)
         << "\" r=\"" << num(r) << "\" fill=\"#ff0000\" fill-opacity=\"0.15\" stroke=\"#e00000\" "
         << "stroke-width=\"" << num(style.outline_width * 2) << "\"><title>"
-        << escapeXml(describe(scene, *c)) << "</title></circle>";
+        << xmlEscape(describe(scene, *c)) << "</title></circle>";
   }
   out << "</g>\n</svg>\n";
 }
