@@ -176,7 +176,8 @@ BENCHMARK(BM_SweptConflictTable)
     ->Arg(2)
     ->Unit(benchmark::kSecond)
     ->Iterations(1)
-    ->UseRealTime();
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();  // CPU of all threads, not of the main thread only
 
 }  // namespace
 

@@ -211,6 +211,27 @@ bool piecesStayApart(const PlanarOutline::Piece& x, const Motion& a, const Plana
 // of them, which is cheaper than advancing.
 constexpr std::array<double, 5> kSamples = {0.0, 1.0, 0.5, 0.25, 0.75};
 
+// After kSamples, sweptCollide looks for a colliding instant on the odd multiples of 1/8, 1/16,
+// ... up to 1/kFinestGrid before it advances.
+constexpr int kFinestGrid = 64;
+
+// Whether a and b collide at instant s (false when their outlines are surely apart there).
+bool collideAt(const RigidBody& a, const PlanarOutline& oa, const Pose2& pa0, const Pose2& pa1,
+               const RigidBody& b, const PlanarOutline& ob, const Pose2& pb0, const Pose2& pb1,
+               double s) {
+  const Pose2 pa = interpolate(pa0, pa1, s), pb = interpolate(pb0, pb1, s);
+  return !surelyApart(oa, pa, ob, pb) && collide(a, pa, b, pb);
+}
+
+// The instant at which the origins of the two bodies come closest.
+double closestApproach(const Pose2& pa0, const Pose2& pa1, const Pose2& pb0, const Pose2& pb1) {
+  const double dx = pb0.x - pa0.x, dy = pb0.y - pa0.y;
+  const double wx = (pb1.x - pb0.x) - (pa1.x - pa0.x);
+  const double wy = (pb1.y - pb0.y) - (pa1.y - pa0.y);
+  const double ww = wx * wx + wy * wy;
+  return ww > 0 ? std::clamp(-(dx * wx + dy * wy) / ww, 0.0, 1.0) : 0.0;
+}
+
 // The advancement phase of sweptCollide, over every pair of parts.
 bool partsAdvanceIntoContact(const RigidBody& a, const Pose2& pa0, const Pose2& pa1,
                              const RigidBody& b, const Pose2& pb0, const Pose2& pb1,
@@ -320,20 +341,30 @@ bool sweptCollide(const RigidBody& a, const Pose2& pa0, const Pose2& pa1, const 
 bool sweptCollide(const RigidBody& a, const PlanarOutline& oa, const Pose2& pa0, const Pose2& pa1,
                   const RigidBody& b, const PlanarOutline& ob, const Pose2& pb0, const Pose2& pb1,
                   double min_interval) {
-  // Any of the instants deciding is enough, in any order: skip those where the outlines are
-  // apart (collide cannot hold there) and try the others nearest first.
+  // Any of the instants deciding is enough, in any order: try them nearest first, skipping those
+  // where the outlines are apart (collide cannot hold there).
   std::array<std::pair<double, double>, kSamples.size()> order;
-  std::size_t n = 0;
-  for (double s : kSamples) {
-    const Pose2 pa = interpolate(pa0, pa1, s), pb = interpolate(pb0, pb1, s);
-    if (!surelyApart(oa, pa, ob, pb)) order[n++] = {std::hypot(pb.x - pa.x, pb.y - pa.y), s};
+  for (std::size_t k = 0; k < kSamples.size(); ++k) {
+    const Pose2 pa = interpolate(pa0, pa1, kSamples[k]), pb = interpolate(pb0, pb1, kSamples[k]);
+    order[k] = {std::hypot(pb.x - pa.x, pb.y - pa.y), kSamples[k]};
   }
-  std::sort(order.begin(), order.begin() + n);
-  for (std::size_t k = 0; k < n; ++k) {
-    const double s = order[k].second;
-    if (collide(a, interpolate(pa0, pa1, s), b, interpolate(pb0, pb1, s))) return true;
+  std::sort(order.begin(), order.end());
+  for (const auto& [gap, s] : order) {
+    if (collideAt(a, oa, pa0, pa1, b, ob, pb0, pb1, s)) return true;
   }
   if (sweptSurelyApart(a, oa, pa0, pa1, b, ob, pb0, pb1, min_interval)) return false;
+  // The advancement cannot step over an instant at which the bodies collide (that is what makes
+  // it conservative), so such an instant gives its answer: look for one where a collision is
+  // likeliest (the origins' closest approach), then on finer and finer grids. An advancement
+  // into contact takes hundreds of distance queries, one of these a single collision query.
+  if (collideAt(a, oa, pa0, pa1, b, ob, pb0, pb1, closestApproach(pa0, pa1, pb0, pb1))) {
+    return true;
+  }
+  for (int n = 8; n <= kFinestGrid; n *= 2) {
+    for (int k = 1; k < n; k += 2) {
+      if (collideAt(a, oa, pa0, pa1, b, ob, pb0, pb1, double(k) / n)) return true;
+    }
+  }
   return partsAdvanceIntoContact(a, pa0, pa1, b, pb0, pb1, min_interval);
 }
 

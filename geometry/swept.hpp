@@ -70,7 +70,8 @@ bool sweptSurelyApart(const RigidBody& a, const PlanarOutline& oa, const Pose2& 
 
 /// sweptCollide(a, pa0, pa1, b, pb0, pb1, min_interval), the same answer faster with the outlines
 /// `oa` of a and `ob` of b: FCL at the first instants only where the outlines meet (nearest
-/// first), then sweptSurelyApart before FCL's advancement.
+/// first), then sweptSurelyApart, then FCL at the instant of closest approach and on finer grids
+/// (a colliding instant is one the advancement cannot step over), and FCL's advancement last.
 bool sweptCollide(const RigidBody& a, const PlanarOutline& oa, const Pose2& pa0, const Pose2& pa1,
                   const RigidBody& b, const PlanarOutline& ob, const Pose2& pb0, const Pose2& pb1,
                   double min_interval = kSweptMinInterval);

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <random>
 
 namespace mrmp {
@@ -94,6 +95,52 @@ TEST(SweptCollide, SlidingAndGrazingContactIsNotACollision) {
   EXPECT_FALSE(sweptCollide(a, {0, 0, 0}, {1, 0, 0}, a, {0, 1, 0}, {0, 0, 0}));
   // A little closer and they do collide.
   EXPECT_TRUE(sweptCollide(a, {0, 0, 0}, {1, 0, 0}, a, {1, 0.49, 0}, {0, 0.49, 0}));
+}
+
+// Narrow bodies (one with a part above the others) crossing each other's path at every instant
+// of the motion, hitting or just missing: the test with outlines (which looks for a colliding
+// instant between its first samples before it advances) gives exactly the answers of the plain
+// test, most of them decided between the instants 0, 1/4, 1/2, 3/4 and 1.
+TEST(SweptCollide, WithOutlinesCollisionsBetweenTheSamplesGiveThePlainAnswers) {
+  auto wedge = std::make_shared<TriangleMesh>();
+  wedge->vertices = {{0.15, 0, -0.1}, {-0.15, 0.03, -0.1}, {-0.15, -0.03, -0.1},
+                     {0.15, 0, 0.1},  {-0.15, 0.03, 0.1},  {-0.15, -0.03, 0.1}};
+  wedge->triangles = {{0, 2, 1}, {3, 4, 5}, {0, 1, 4}, {0, 4, 3},
+                      {1, 2, 5}, {1, 5, 4}, {2, 0, 3}, {2, 3, 5}};
+  const RigidBody plate({Shape::box(0.3, 0.04, 0.2)}, -1e-6);
+  const RigidBody pin({Shape::cylinder(0.03, 0.2)}, -1e-6);
+  const RigidBody mesh({Shape::meshShape(wedge)}, 0.0);
+  // A pin above the others' heights on a short plate: its outline meets them where it cannot.
+  Eigen::Isometry3d up = Eigen::Isometry3d::Identity();
+  up.translate(Eigen::Vector3d(0.12, 0, 0.5));
+  const RigidBody raised({Shape::box(0.1, 0.04, 0.2), Shape::cylinder(0.05, 0.2, up)}, -1e-6);
+  int between = 0, misses = 0;
+  for (const RigidBody* first : {&plate, &pin, &mesh, &raised}) {
+    for (const RigidBody* second : {&plate, &pin, &mesh, &raised}) {
+      const RigidBody& a = *first;
+      const RigidBody& b = *second;
+      const PlanarOutline oa(a), ob(b);
+      for (int i = 1; i < 64; ++i) {
+        const double t = i / 64.0 + 0.003;  // when b crosses a's path
+        for (double off : {-0.3, -0.12, -0.06, -0.035, -0.01, 0.0, 0.02, 0.05, 0.09, 0.2}) {
+          const Pose2 a0{-0.6, 0, 0}, a1{0.6, 0, 0.7};
+          const double x = -0.6 + 1.2 * t + off;
+          const Pose2 b0{x, -1.2 * t, 1.5}, b1{x, 1.2 * (1 - t), 1.9};
+          const bool plain = sweptCollide(a, a0, a1, b, b0, b1);
+          ASSERT_EQ(sweptCollide(a, oa, a0, a1, b, ob, b0, b1), plain)
+              << "crossing at " << t << ", offset " << off;
+          bool sampled = false;
+          for (double s : {0.0, 0.25, 0.5, 0.75, 1.0}) {
+            sampled = sampled || collide(a, interpolate(a0, a1, s), b, interpolate(b0, b1, s));
+          }
+          between += plain && !sampled;
+          misses += !plain;
+        }
+      }
+    }
+  }
+  EXPECT_GT(between, 500);
+  EXPECT_GT(misses, 500);
 }
 
 TEST(SweptCollide, ObstaclesAlongTheWay) {
