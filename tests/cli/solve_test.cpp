@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
+#include <fstream>
 
 #include "cli_fixture.hpp"
 
@@ -87,6 +88,41 @@ TEST_F(SolveCli, IncompleteSolversExhaustWhereCbsSolves) {
     EXPECT_EQ(run(instance + "-s " + std::string(solver)), 1);
     EXPECT_NE(out().find("exhausted"), std::string::npos) << out();
   }
+}
+
+TEST_F(SolveCli, CbshSolvesAtTheCostOfCbsAndSweepsRecordItsParameters) {
+  const std::string instance = "solve -m " + data("open-4x4.map") + " -a " + data("open-4x4.scen") +
+                               " -k 4 -r 2 -t 10 --json ";
+  ASSERT_EQ(run(instance + "-s cbs"), 0) << err();
+  const double cbs_soc = nlohmann::json::parse(out())["soc"].get<double>();
+  ASSERT_EQ(run(instance + "-s cbsh"), 0) << err();
+  auto j = nlohmann::json::parse(out());
+  EXPECT_TRUE(j["valid"].get<bool>());
+  EXPECT_EQ(j["soc"].get<double>(), cbs_soc);
+  EXPECT_EQ(j["params"]["heuristic"], "dg");
+  EXPECT_EQ(j["params"]["bypass"], "true");
+  ASSERT_EQ(run(instance + "-s cbs -p heuristic=cg -p prioritize_conflicts=true"), 0) << err();
+  j = nlohmann::json::parse(out());
+  EXPECT_EQ(j["soc"].get<double>(), cbs_soc);
+  EXPECT_EQ(j["params"]["heuristic"], "cg");
+  EXPECT_EQ(run(instance + "-s cbs -p heuristic=wdgx"), 2);
+  expectOneLineError(err(), "heuristic");
+  // A sweep with solvers: [cbsh] records the solver and its parameters in every row.
+  std::ofstream(path("open-4x4.map")) << slurp((testing::dataDir() / "open-4x4.map").string());
+  std::ofstream(path("open-4x4-random-1.scen"))
+      << slurp((testing::dataDir() / "open-4x4.scen").string());
+  std::ofstream(path("sweep.yaml")) << "name: cbsh\nmaps: ['" << path("open-4x4.map")
+                                    << "']\nscenarios: {dir: '" << path("") << "', ids: [1]}\n"
+                                    << "resolutions: [1]\nsolvers: [cbsh]\n"
+                                    << "agents: {start: 2, step: 2, max: 4}\ntime_limit: 10\n";
+  ASSERT_EQ(run("experiment '" + path("sweep.yaml") + "' --jobs 1 --out '" + path("out") + "'"), 0)
+      << err();
+  const std::string rows = slurp(path("out/results.csv"));
+  EXPECT_EQ(std::count(rows.begin(), rows.end(), '\n'), 3) << rows;
+  EXPECT_NE(rows.find(",cbsh,2,"), std::string::npos) << rows;
+  EXPECT_NE(rows.find(",cbsh,4,"), std::string::npos) << rows;
+  EXPECT_NE(rows.find("prioritize_conflicts=true;bypass=true;heuristic=dg"), std::string::npos)
+      << rows;
 }
 
 TEST_F(SolveCli, UnsolvedWithinTheLimitsExitsOne) {

@@ -67,12 +67,12 @@ TEST(SolverContract, PassingBayHasKnownOptimum) {
   for (const auto& name : solverNames()) {
     SCOPED_TRACE(name);
     const SolveResult r = solveWith(name, p, 10);
-    if (name == "cbs" || name == "cbswp" || name == "pbs") {
+    if (name == "cbs" || name == "cbsh" || name == "cbswp" || name == "pbs") {
       ASSERT_TRUE(r.solved()) << toString(r.status);
     }
     if (!r.solved()) continue;
     expectValid(p, r);
-    if (name == "cbs") {
+    if (name == "cbs" || name == "cbsh") {
       EXPECT_EQ(sumOfCosts(r.solution), 12);
     } else {
       EXPECT_GE(sumOfCosts(r.solution), 12);
@@ -119,15 +119,22 @@ TEST(SolverContract, AgreesWithBruteForceOnRandomTinyInstances) {
         EXPECT_FALSE(res.solved());
         continue;
       }
-      if (name == "cbs") {
+      if (name == "cbs" || name == "cbsh") {
         ASSERT_TRUE(res.solved()) << toString(res.status);
         EXPECT_EQ(sumOfCosts(res.solution), *optimum);
-        // Tie-breaking never changes the optimum.
-        const SolveResult plain =
-            solveWith(name, p, 20, {{"ll_cat", "false"}, {"hl_conflict_ties", "false"}});
-        ASSERT_TRUE(plain.solved()) << toString(plain.status);
-        expectValid(p, plain);
-        EXPECT_EQ(sumOfCosts(plain.solution), *optimum);
+        // Neither tie-breaking nor the improvements (each alone) change the optimum.
+        for (const ParamList& params :
+             std::vector<ParamList>{{{"ll_cat", "false"}, {"hl_conflict_ties", "false"}},
+                                    {{"prioritize_conflicts", "true"}},
+                                    {{"bypass", "true"}},
+                                    {{"heuristic", "cg"}},
+                                    {{"heuristic", "dg"}, {"ll_cat", "false"}}}) {
+          SCOPED_TRACE(params.front().first + "=" + params.front().second);
+          const SolveResult plain = solveWith(name, p, 20, params);
+          ASSERT_TRUE(plain.solved()) << toString(plain.status);
+          expectValid(p, plain);
+          EXPECT_EQ(sumOfCosts(plain.solution), *optimum);
+        }
       }
       if (res.solved()) {
         expectValid(p, res);
@@ -220,15 +227,16 @@ TEST(SolverContract, UnreachableGoalIsInfeasibleBeforeSearch) {
 TEST(SolverContract, NodeLimitAndStopFlagEndTheSearch) {
   const GridMap map(3, 1);
   const Problem p = makeProblem(map, 1, {{0, 0, 2, 0}, {2, 0, 0, 0}});  // no solution
-  for (const auto& name : {"cbs", "cbswp", "pbs"}) {
+  for (const auto& name : {"cbs", "cbsh", "cbswp", "pbs"}) {
     auto s = makeSolver(name);
     Termination limit;
     limit.setNodeLimit(50);
     const SolveResult r = s->solve(SolveInput{p.instance, *p.conflicts, limit, nullptr});
     // CBS is complete: only it may prove infeasibility; the priority searches may exhaust.
     EXPECT_TRUE(r.status == SolveStatus::NodeLimit ||
-                r.status ==
-                    (std::string(name) == "cbs" ? SolveStatus::Infeasible : SolveStatus::Exhausted))
+                r.status == (std::string(name) == "cbs" || std::string(name) == "cbsh"
+                                 ? SolveStatus::Infeasible
+                                 : SolveStatus::Exhausted))
         << name << ": " << toString(r.status);
     EXPECT_LE(r.stats.hl_expanded, 50u) << name;
     std::atomic<bool> stop{true};
