@@ -146,12 +146,32 @@ TEST(RoadmapIo, EmptyAndHandWrittenRoadmapsLoad) {
   EXPECT_EQ(g.duration(g.findEdge(2, 1)), 1);
 }
 
+// A malformed file: its text, the line its error names and a part of the message.
 struct Malformed {
   const char* name;
   std::string text;
   int line;
   const char* message;
 };
+
+// Every case, written to a file of its own (named after the case, then `suffix`) and read with
+// `load(path)`, throws a ParseError naming that file, the case's line and its message.
+template <class Load>
+void expectParseErrors(const std::vector<Malformed>& cases, const std::string& suffix, Load load) {
+  for (const Malformed& c : cases) {
+    const std::string path = tempPath(std::string(".") + c.name + suffix);
+    writeFile(path, c.text);
+    try {
+      load(path);
+      ADD_FAILURE() << c.name << ": expected ParseError";
+    } catch (const ParseError& e) {
+      EXPECT_EQ(e.line(), c.line) << c.name << ": " << e.what();
+      EXPECT_EQ(e.file(), path);
+      EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos)
+          << c.name << ": " << e.what();
+    }
+  }
+}
 
 const std::string kHead = "mrmp-roadmap 1\nspace R2 2\n";
 const std::string kTwo = kHead + "vertices 2\nedges 1\nlattice none\nv 0 0\nv 1 1\n";
@@ -186,19 +206,7 @@ TEST(RoadmapIo, MalformedFilesNameTheLine) {
       {"lattice range", kHead + "vertices 1\nedges 0\nlattice 3 3 0 0 1\nv 1 0 3 0\n", 6,
        "lattice column"},
   };
-  for (const Malformed& c : cases) {
-    const std::string path = tempPath(std::string(".") + c.name);
-    writeFile(path, c.text);
-    try {
-      loadRoadmap(path);
-      ADD_FAILURE() << c.name << ": expected ParseError";
-    } catch (const ParseError& e) {
-      EXPECT_EQ(e.line(), c.line) << c.name << ": " << e.what();
-      EXPECT_EQ(e.file(), path);
-      EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos)
-          << c.name << ": " << e.what();
-    }
-  }
+  expectParseErrors(cases, "", [](const std::string& path) { loadRoadmap(path); });
 }
 
 TEST(RoadmapIo, MissingOrEmptyFileIsLineZero) {
@@ -401,19 +409,7 @@ TEST(RoadmapIo, MalformedGraphMlNamesTheLine) {
       {"entity", two + "<edge source=\"n0&bad;\" target=\"n1\"/>\n" + tail, 8, "unknown entity"},
       {"nested", head + "<node id=\"n0\"><graph/></node>\n" + tail, 6, "nested"},
   };
-  for (const Malformed& c : cases) {
-    const std::string path = tempPath(std::string(".") + c.name + ".graphml");
-    writeFile(path, c.text);
-    try {
-      loadGraphMl(path);
-      ADD_FAILURE() << c.name << ": expected ParseError";
-    } catch (const ParseError& e) {
-      EXPECT_EQ(e.line(), c.line) << c.name << ": " << e.what();
-      EXPECT_EQ(e.file(), path);
-      EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos)
-          << c.name << ": " << e.what();
-    }
-  }
+  expectParseErrors(cases, ".graphml", [](const std::string& path) { loadGraphMl(path); });
 }
 
 }  // namespace
