@@ -2,15 +2,13 @@
 
 #include <gtest/gtest.h>
 
-#include <fstream>
-
 #include "mrmp/envs/movingai.hpp"
 #include "mrmp/envs/problem.hpp"
 #include "mrmp/error.hpp"
-#include "mrmp/validate.hpp"
 #include "mrmp/roadmaps/hybrid_grid_roadmap.hpp"
 #include "mrmp/roadmaps/ompl_lattice_roadmap.hpp"
 #include "mrmp/solvers/solver_registry.hpp"
+#include "problem_fixture.hpp"
 #include "test_support.hpp"
 
 namespace mrmp {
@@ -20,21 +18,14 @@ namespace fs = std::filesystem;
 
 const fs::path kRoot = MRMP_SOURCE_DIR;
 
-class ProblemFile : public ::testing::Test {
+class ProblemFile : public testing::ScratchFolderTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("mrmp_problem_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
+  // Writes `text` as the test's problem file; its path.
   std::string write(const std::string& text) {
-    const std::string p = (dir_ / "problem.yaml").string();
-    std::ofstream(p) << text;
-    return p;
+    return ScratchFolderTest::write("problem.yaml", text);
   }
-  // Loading `text` throws a ParseError at `line` whose message contains `needle`.
+  // Loading `text` throws a ParseError naming the file and `line` whose message contains
+  // `needle`.
   void expectParseError(const std::string& text, int line, const std::string& needle,
                         const BuildOptions& options = {}) {
     try {
@@ -43,19 +34,26 @@ class ProblemFile : public ::testing::Test {
     } catch (const ParseError& e) {
       EXPECT_EQ(e.line(), line) << e.what();
       EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("problem.yaml"), std::string::npos) << e.what();
+    }
+  }
+  // Loading `text` throws an E (an InputError, a BudgetError...) whose message contains
+  // `needle`.
+  template <class E>
+  void expectError(const std::string& text, const std::string& needle,
+                   const BuildOptions& options = {}) {
+    try {
+      loadProblemFile(write(text), options);
+      ADD_FAILURE() << "no error for: " << needle;
+    } catch (const E& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
     }
   }
   // Loading `text` throws a BudgetError whose message contains `needle`.
   void expectOverBudget(const std::string& text, const std::string& needle,
                         const BuildOptions& options = {}) {
-    try {
-      loadProblemFile(write(text), options);
-      ADD_FAILURE() << "no error for: " << needle;
-    } catch (const BudgetError& e) {
-      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-    }
+    expectError<BudgetError>(text, needle, options);
   }
-  fs::path dir_;
 };
 
 std::string robot(const std::string& name, const std::string& urdf, const std::string& start,
@@ -84,14 +82,7 @@ TEST_F(ProblemFile, MixedUrdfTeamOnPrmsIsSolvedByEverySolverWithoutSweptCollisio
   EXPECT_FALSE(p.instance.roadmap(2).unitDurations() && p.instance.roadmap(0).unitDurations());
   for (const auto& name : solverNames()) {
     SCOPED_TRACE(name);
-    auto solver = makeSolver(name);
-    const Termination term = Termination::after(30);
-    const SolveResult r = solver->solve({p.instance, *p.conflicts, term, nullptr});
-    ASSERT_TRUE(r.solved()) << toString(r.status);
-    ValidationOptions vo;
-    vo.edge_check = EdgeCheck::Swept;
-    const auto v = validateSolution(p.instance, r.solution, *p.geometry, vo);
-    EXPECT_TRUE(v.valid) << v.violation;
+    testing::expectSolvedAndValid(p, name, EdgeCheck::Swept);
   }
 }
 
@@ -115,40 +106,24 @@ TEST_F(ProblemFile, RoadmapsAreDeterministicForASeed) {
 }
 
 TEST_F(ProblemFile, ErrorsNameFileLineAndRobot) {
-  auto expect_parse = [&](const std::string& text, int line, const std::string& needle) {
-    try {
-      loadProblemFile(write(text));
-      ADD_FAILURE() << "no error for: " << needle;
-    } catch (const ParseError& e) {
-      EXPECT_EQ(e.line(), line) << e.what();
-      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-      EXPECT_NE(std::string(e.what()).find("problem.yaml"), std::string::npos) << e.what();
-    }
-  };
   const std::string ws = "workspace: {bounds: [0, 0, 6, 6]}\n";
   const std::string disc = robot("d", "disc.urdf", "[1, 1, 0]", "[5, 5, 0]");
-  expect_parse(ws + "robots:\n" + disc + "roadmap: {kind: prm}\ncolour: blue\n", 5, "colour");
-  expect_parse(ws + "robots:\n" + disc + "roadmap: {kind: rrt}\n", 4, "roadmap.kind");
-  expect_parse(ws + "robots:\n" + disc + "roadmap: {kind: lattice}\n", 4, "rotation: false");
-  expect_parse(ws + "robots:\n  - {name: x, urdf: nowhere.urdf, start: [1, 1], goal: [2, 2]}\n"
-                    "roadmap: {kind: prm}\n",
-               3, "no such file");
-  expect_parse(ws + "robots: [\n", 3, "malformed YAML");  // found at the end of the file
-  expect_parse(ws + "robots:\n" + disc + "roadmap: {kind: prm, vertices: many}\n", 4,
-               "roadmap.vertices");
-  auto expect_input = [&](const std::string& text, const std::string& needle) {
-    try {
-      loadProblemFile(write(text));
-      ADD_FAILURE() << "no error for: " << needle;
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-    }
-  };
+  expectParseError(ws + "robots:\n" + disc + "roadmap: {kind: prm}\ncolour: blue\n", 5, "colour");
+  expectParseError(ws + "robots:\n" + disc + "roadmap: {kind: rrt}\n", 4, "roadmap.kind");
+  expectParseError(ws + "robots:\n" + disc + "roadmap: {kind: lattice}\n", 4, "rotation: false");
+  expectParseError(ws + "robots:\n  - {name: x, urdf: nowhere.urdf, start: [1, 1], goal: [2, 2]}\n"
+                        "roadmap: {kind: prm}\n",
+                   3, "no such file");
+  expectParseError(ws + "robots: [\n", 3, "malformed YAML");  // found at the end of the file
+  expectParseError(ws + "robots:\n" + disc + "roadmap: {kind: prm, vertices: many}\n", 4,
+                   "roadmap.vertices");
   const std::string prm = "roadmap: {kind: prm, vertices: 60, seed: 2}\n";
-  expect_input(ws + "robots:\n" + robot("d", "disc.urdf", "[0.1, 1, 0]", "[5, 5, 0]") + prm,
-               "robot d: start collides");
-  expect_input(ws + "robots:\n" + disc + robot("e", "disc.urdf", "[1.2, 1, 0]", "[4, 4, 0]") + prm,
-               "robots d and e collide at their starts");
+  expectError<InputError>(
+      ws + "robots:\n" + robot("d", "disc.urdf", "[0.1, 1, 0]", "[5, 5, 0]") + prm,
+      "robot d: start collides");
+  expectError<InputError>(
+      ws + "robots:\n" + disc + robot("e", "disc.urdf", "[1.2, 1, 0]", "[4, 4, 0]") + prm,
+      "robots d and e collide at their starts");
   // A wall splits the room: the roadmap cannot join start and goal.
   const std::string walled = "workspace:\n  map: " + (kRoot / "tests/data/twocells.map").string() +
                              "\nrobots:\n" + robot("d", "disc.urdf", "[0.5, 0.5]", "[0.5, 2.5]") +

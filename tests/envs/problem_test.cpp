@@ -1,18 +1,15 @@
 #include "mrmp/envs/problem.hpp"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 
 #include "mrmp/envs/movingai.hpp"
 #include "mrmp/envs/problem_file.hpp"
 #include "mrmp/error.hpp"
-#include "mrmp/validate.hpp"
 #include "mrmp/roadmaps/hybrid_grid_roadmap.hpp"
-#include "mrmp/solvers/solver_registry.hpp"
+#include "problem_fixture.hpp"
 #include "test_support.hpp"
 
 namespace mrmp {
@@ -66,22 +63,7 @@ std::string warehouseYaml() {
          "edge_check: swept\n";
 }
 
-class ProblemModel : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("mrmp_problem_model_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string write(const std::string& name, const std::string& text) {
-    const std::string p = (dir_ / name).string();
-    std::ofstream(p) << text;
-    return p;
-  }
-  fs::path dir_;
-};
+class ProblemModel : public testing::ScratchFolderTest {};
 
 TEST_F(ProblemModel, ASpecFilledInCodeBuildsAndSolves) {
   const Problem p = buildProblem(warehouseSpec());
@@ -99,14 +81,7 @@ TEST_F(ProblemModel, ASpecFilledInCodeBuildsAndSolves) {
   EXPECT_NE(std::find(params.begin(), params.end(),
                       std::make_pair(std::string("vertices"), std::string("120"))),
             params.end());
-  auto solver = makeSolver("cbs");
-  const Termination term = Termination::after(30);
-  const SolveResult r = solver->solve({p.instance, *p.conflicts, term, nullptr});
-  ASSERT_TRUE(r.solved()) << toString(r.status);
-  ValidationOptions vo;
-  vo.edge_check = EdgeCheck::Swept;
-  const ValidationResult v = validateSolution(p.instance, r.solution, *p.geometry, vo);
-  EXPECT_TRUE(v.valid) << v.violation;
+  testing::expectSolvedAndValid(p, "cbs", EdgeCheck::Swept);
 }
 
 TEST_F(ProblemModel, TheSameSpecWrittenAsYamlParsesEqual) {
