@@ -31,23 +31,31 @@ std::map<std::string, std::string> cells(const ReportData& data,
   return out;
 }
 
-ReportData load(const ScratchDir& dir, const std::string& rows) {
-  testing::spit(dir / "results.csv", kStudyHeader + rows);
-  return loadReportData(dir / "results.csv");
-}
+// A scratch folder per test, for the results file of its rows.
+class ReportTable2 : public ::testing::Test {
+ protected:
+  // The results file of `rows` (the study's format, header added), loaded.
+  ReportData load(const std::string& rows) const {
+    testing::spit(dir_ / "results.csv", kStudyHeader + rows);
+    return loadReportData(dir_ / "results.csv");
+  }
 
-TEST(ReportTable2, AScenarioWithoutASolvedRowAtSomeResolutionCountsZero) {
-  const ScratchDir dir("table2_zero");
+ private:
+  const ScratchDir dir_{std::string("table2_") +
+                        ::testing::UnitTest::GetInstance()->current_test_info()->name()};
+};
+
+TEST_F(ReportTable2, AScenarioWithoutASolvedRowAtSomeResolutionCountsZero) {
   // maze: scenarios 1 and 2 solved by both at r = 1. At r = 4 CBS solves scenario 1 only and
   // CBSw/P nothing, so neither has a row of scenario 2 there: both minima are 0.
-  const ReportData data = load(dir,
-                               "maze,1,1,CBS,4,0.1,10,1,1\n"
-                               "maze,1,1,CBS,8,0.2,20,1,1\n"
-                               "maze,1,1,PBS,4,0.1,10,1,1\n"
-                               "maze,1,2,CBS,4,0.1,12,1,1\n"
-                               "maze,1,2,PBS,4,0.1,12,1,1\n"
-                               "maze,1,2,PBS,8,0.1,25,1,1\n"
-                               "maze,4,1,CBS,4,3.5,10,1,1\n");
+  const ReportData data = load(
+      "maze,1,1,CBS,4,0.1,10,1,1\n"
+      "maze,1,1,CBS,8,0.2,20,1,1\n"
+      "maze,1,1,PBS,4,0.1,10,1,1\n"
+      "maze,1,2,CBS,4,0.1,12,1,1\n"
+      "maze,1,2,PBS,4,0.1,12,1,1\n"
+      "maze,1,2,PBS,8,0.1,25,1,1\n"
+      "maze,4,1,CBS,4,3.5,10,1,1\n");
   const auto c = cells(data);
   EXPECT_EQ(c.at("maze 1 cbs"), "4 8");
   EXPECT_EQ(c.at("maze 1 cbswp"), "4 8");
@@ -55,14 +63,13 @@ TEST(ReportTable2, AScenarioWithoutASolvedRowAtSomeResolutionCountsZero) {
   EXPECT_EQ(c.at("maze 4 cbswp"), "0 0");
 }
 
-TEST(ReportTable2, EveryMapGetsEveryResolutionOfTheStudysFile) {
-  const ScratchDir dir("table2_cells");
+TEST_F(ReportTable2, EveryMapGetsEveryResolutionOfTheStudysFile) {
   // city has no row at r = 2 at all: nothing was solved there.
-  const ReportData data = load(dir,
-                               "city,1,1,CBS,4,0.1,10,1,1\n"
-                               "city,1,1,PBS,4,0.1,10,1,1\n"
-                               "empty,1,1,CBS,4,0.1,10,1,1\n"
-                               "empty,2,1,PBS,4,0.1,10,1,1\n");
+  const ReportData data = load(
+      "city,1,1,CBS,4,0.1,10,1,1\n"
+      "city,1,1,PBS,4,0.1,10,1,1\n"
+      "empty,1,1,CBS,4,0.1,10,1,1\n"
+      "empty,2,1,PBS,4,0.1,10,1,1\n");
   const auto c = cells(data);
   EXPECT_EQ(c.at("city 2 cbs"), "0 0");
   EXPECT_EQ(c.at("city 2 cbswp"), "0 0");
@@ -70,15 +77,14 @@ TEST(ReportTable2, EveryMapGetsEveryResolutionOfTheStudysFile) {
   EXPECT_EQ(c.size(), 8u);
 }
 
-TEST(ReportTable2, AnExplicitScenarioSetCountsScenariosWithoutAnyRow) {
-  const ScratchDir dir("table2_explicit");
+TEST_F(ReportTable2, AnExplicitScenarioSetCountsScenariosWithoutAnyRow) {
   // Scenario 3 of 1-3 has no row anywhere: only the stated set knows it is missing.
-  const ReportData data = load(dir,
-                               "room,1,1,CBS,4,0.1,10,1,1\n"
-                               "room,1,1,PBS,8,0.1,10,1,1\n"
-                               "room,1,2,CBS,12,0.1,10,1,1\n"
-                               "room,1,2,PBS,8,0.1,10,1,1\n"
-                               "room,1,4,CBS,40,0.1,10,1,1\n");
+  const ReportData data = load(
+      "room,1,1,CBS,4,0.1,10,1,1\n"
+      "room,1,1,PBS,8,0.1,10,1,1\n"
+      "room,1,2,CBS,12,0.1,10,1,1\n"
+      "room,1,2,PBS,8,0.1,10,1,1\n"
+      "room,1,4,CBS,40,0.1,10,1,1\n");
   EXPECT_EQ(cells(data).at("room 1 cbs"), "4 40");
   EXPECT_EQ(cells(data).at("room 1 cbswp"), "0 8");  // scenario 4: no CBSw/P row
   const auto c = cells(data, {1, 2, 3});
@@ -89,7 +95,7 @@ TEST(ReportTable2, AnExplicitScenarioSetCountsScenariosWithoutAnyRow) {
   EXPECT_EQ(d.at("room 1 cbswp"), "8 8");
 }
 
-TEST(ReportTable2, ScenarioSetsParseRangesAndRejectTheRest) {
+TEST_F(ReportTable2, ScenarioSetsParseRangesAndRejectTheRest) {
   EXPECT_EQ(parseScenarioSet("1-25").size(), 25u);
   EXPECT_EQ(parseScenarioSet("1,3,5-7"), (std::set<int>{1, 3, 5, 6, 7}));
   EXPECT_EQ(parseScenarioSet("4"), std::set<int>{4});
@@ -104,7 +110,7 @@ TEST(ReportTable2, ScenarioSetsParseRangesAndRejectTheRest) {
   }
 }
 
-TEST(ReportTable2, TheStudysResultsGiveTable2sMinimumCells) {
+TEST_F(ReportTable2, TheStudysResultsGiveTable2sMinimumCells) {
   MRMP_REQUIRE_REFERENCE(reference);
   const ReportData data = loadReportData((reference / "study-results-train.csv").string());
   std::set<int> all;
