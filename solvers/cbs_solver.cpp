@@ -20,7 +20,7 @@ CbsSolver::Params CbsSolver::Params::fromList(const ParamList& list, const Param
                                               const std::string& solver) {
   rejectUnknown(solver, list,
                 {"ll_max_expansions", "hl_conflict_ties", "ll_cat", "prioritize_conflicts",
-                 "bypass", "heuristic"});
+                 "bypass", "heuristic", "low_level"});
   Params p = defaults;
   for (const auto& [k, v] : list) {
     if (k == "ll_max_expansions") p.low_level.max_expansions = parseUnsigned(k, v);
@@ -29,6 +29,7 @@ CbsSolver::Params CbsSolver::Params::fromList(const ParamList& list, const Param
     if (k == "prioritize_conflicts") p.prioritize_conflicts = parseBool(k, v);
     if (k == "bypass") p.bypass = parseBool(k, v);
     if (k == "heuristic") p.heuristic = parseCbsHeuristic(k, v);
+    if (k == "low_level") p.low_level.kind = parseLowLevel(k, v);
   }
   return p;
 }
@@ -50,6 +51,9 @@ ParamList CbsSolver::Params::toList() const {
   if (prioritize_conflicts) list.emplace_back("prioritize_conflicts", "true");
   if (bypass) list.emplace_back("bypass", "true");
   if (heuristic != CbsHeuristic::None) list.emplace_back("heuristic", toString(heuristic));
+  if (low_level.kind != LowLevelKind::AStar) {
+    list.emplace_back("low_level", lowLevelName(low_level.kind));
+  }
   return list;
 }
 

@@ -57,6 +57,11 @@
 /// best combination measured on MovingAI instances (random-32-32-10, room-32-32-4,
 /// maze-32-32-2; r = 1 and 2).
 ///
+/// Low level: "low_level" = astar (default: the study's constraint trees) or sipp
+/// (solvers/sipp.hpp: paths of the same optimal costs, so the same solution costs, with far fewer
+/// expansions where an agent must wait; ties between equal-cost paths may differ, so the trees
+/// may too).
+///
 /// Guarantees: optimal (minimum sum of costs) under the conflict model, and complete for
 /// solvable instances given enough time (with "ll_max_expansions" = 0), with or without the
 /// improvements.
@@ -81,7 +86,7 @@ class CbsSolver : public Solver {
  public:
   /// Parameters of CBS.
   struct Params {
-    LowLevelParams low_level;     ///< "ll_max_expansions"
+    LowLevelParams low_level;     ///< "ll_max_expansions", "low_level" (astar | sipp)
     bool conflict_ties = true;    ///< "hl_conflict_ties": equal-cost nodes by conflicting pairs
     bool avoidance_table = true;  ///< "ll_cat": low-level ties by conflicts with other paths
     bool prioritize_conflicts = false;            ///< "prioritize_conflicts": cardinal first
