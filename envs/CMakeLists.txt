@@ -8,6 +8,7 @@ mrmp_add_library(movingai
 mrmp_add_library(envs
   SOURCES robot_body.cpp workspace.cpp mesh_workspace.cpp
           fcl_geometric_model.cpp lattice_conflict_checker.cpp roadmap_conflict_checker.cpp
+          roadmap_conflict_places.cpp roadmap_conflict_pairs.cpp roadmap_conflict_tables.cpp
           problem_spec.cpp problem_file.cpp problem.cpp problem_setting.cpp problem_robots.cpp
           problem_generator.cpp
           plan_io.cpp plan_formats.cpp

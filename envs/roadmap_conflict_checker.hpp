@@ -6,16 +6,19 @@
 #include <memory>
 #include <vector>
 
-#include "mrmp/envs/robot_body.hpp"
 #include "mrmp/conflict_checker.hpp"
+#include "mrmp/envs/robot_body.hpp"
 #include "mrmp/geometric_model.hpp"
 #include "mrmp/instance.hpp"
-#include "mrmp/termination.hpp"
 #include "mrmp/roadmaps/build_budget.hpp"
+#include "mrmp/termination.hpp"
 
 namespace mrmp {
 
-class PlanarOutline;
+namespace detail {
+struct RoadmapPlaces;
+struct ConflictTable;
+}  // namespace detail
 
 /// How RoadmapConflictChecker builds its tables. The tables do not depend on these.
 struct RoadmapConflictOptions {
@@ -36,6 +39,8 @@ struct RoadmapConflictOptions {
 /// planar outlines provably stay apart are dropped (surelyApart, sweptSurelyApart): the tables
 /// are exactly those of the FCL tests alone. The tests run on several threads. Queries then are
 /// lookups in sorted tables. Construction cost grows with the number of places and their density.
+/// (roadmap_conflict_places.hpp, roadmap_conflict_pairs.hpp and roadmap_conflict_tables.hpp hold
+/// the parts of the construction.)
 class RoadmapConflictChecker : public ConflictChecker {
  public:
   /// `bodies[a]` is agent a's robot body. Throws InputError for a missing roadmap or body,
@@ -67,20 +72,13 @@ class RoadmapConflictChecker : public ConflictChecker {
   std::size_t tableEntries() const noexcept;
 
  private:
-  struct Type;
-  struct Table;
-  const Table& table(AgentId a, AgentId b) const;
+  const detail::ConflictTable& table(AgentId a, AgentId b) const;
   bool statesHit(AgentId a, const Place& x, AgentId b, const Place& y) const;
   bool motionsHit(AgentId a, const Place& x, AgentId b, const Place& y) const;
-  // The exact test of motion i of A against motion j of B, for the tables.
-  bool motionsCollide(const Type& A, std::uint32_t i, const PlanarOutline& oa, const Type& B,
-                      std::uint32_t j, const PlanarOutline& ob, double reach,
-                      const Table& states) const;
 
-  EdgeCheck edge_check_;
-  std::vector<std::unique_ptr<Type>> types_;
+  std::vector<std::unique_ptr<detail::RoadmapPlaces>> types_;
   std::vector<int> type_of_;
-  std::vector<std::unique_ptr<Table>> tables_;  // types^2, by (type a, type b)
+  std::vector<std::unique_ptr<detail::ConflictTable>> tables_;  // types^2, by (type a, type b)
 };
 
 }  // namespace mrmp
