@@ -76,6 +76,19 @@ void expectIdentical(const Roadmap& a, const Roadmap& b) {
   }
 }
 
+// Saving `g` to `path` with `save` and reading it back with `load` gives the same roadmap, and
+// saving that again gives the same bytes. Returns the roadmap read back.
+Roadmap roundTrip(const Roadmap& g, const std::string& path,
+                  void (*save)(const Roadmap&, const std::string&),
+                  Roadmap (*load)(const std::string&)) {
+  save(g, path);
+  Roadmap back = load(path);
+  expectIdentical(g, back);
+  save(back, path + "2");
+  EXPECT_EQ(readFile(path), readFile(path + "2"));
+  return back;
+}
+
 Roadmap se2Prm() {
   const StateValidity valid = [](const double* c) { return std::hypot(c[0] - 5, c[1] - 5) > 1.5; };
   const MotionValidity motion = [](const double*, const double*) { return true; };
@@ -103,13 +116,8 @@ TEST(RoadmapIo, PrmRoundTripIsExact) {
   const Roadmap g = se2Prm();
   ASSERT_FALSE(g.unitDurations());
   ASSERT_GT(g.maxDuration(), 2);
-  const std::string path = tempPath(".roadmap");
-  saveRoadmap(g, path);
-  const Roadmap h = loadRoadmap(path);
-  expectIdentical(g, h);
+  const Roadmap h = roundTrip(g, tempPath(".roadmap"), saveRoadmap, loadRoadmap);
   EXPECT_FALSE(h.lattice().has_value());
-  saveRoadmap(h, path + "2");
-  EXPECT_EQ(readFile(path), readFile(path + "2"));
 }
 
 TEST(RoadmapIo, LatticeRoundTripKeepsLatticeLookups) {
@@ -308,13 +316,8 @@ namespace {
 TEST(RoadmapIo, GraphMlRoundTripIsExact) {
   // An SE2 PRM with multi-timestep edges, and a lattice roadmap with its lattice lookups.
   const Roadmap prm = se2Prm();
-  const std::string a = tempPath(".se2.graphml");
-  exportGraphMl(prm, a);
-  const Roadmap prm_back = loadGraphMl(a);
-  expectIdentical(prm, prm_back);
+  const Roadmap prm_back = roundTrip(prm, tempPath(".se2.graphml"), exportGraphMl, loadGraphMl);
   EXPECT_FALSE(prm_back.lattice().has_value());
-  exportGraphMl(prm_back, a + "2");
-  EXPECT_EQ(readFile(a), readFile(a + "2"));
 
   const HybridGridRoadmap hybrid = hybridRoadmap();
   const std::string b = tempPath(".lattice.graphml");
