@@ -16,10 +16,10 @@
 
 #include "cli/commands.hpp"
 #include "cli/number_checks.hpp"
+#include "mrmp/error.hpp"
 #include "mrmp/experiments/series_schedule.hpp"
 #include "mrmp/experiments/sweep_config.hpp"
 #include "mrmp/experiments/sweep_runner.hpp"
-#include "mrmp/error.hpp"
 
 namespace mrmp::cli {
 namespace {
@@ -119,11 +119,19 @@ int run(const ExperimentOptions& o) {
   if (o.dry_run) {
     const std::size_t all = planSeries(config).size();
     const std::size_t mine = shardSeries(planSeries(config), shard).size();
-    std::cout << config.name << ": " << all << " series (maps x resolutions x scenarios x "
-              << "solvers x seeds = " << config.maps.size() << " x " << config.resolutions.size()
-              << " x " << config.scenario_ids.size() << " x " << config.solvers.size() << " x "
-              << config.seeds.size() << "), " << mine << " in shard " << shard.index << "/"
-              << shard.count << "\n";
+    std::cout << config.name << ": " << all << " series (";
+    if (!config.maps.empty()) {
+      std::cout << "maps x resolutions x scenarios x solvers x seeds = " << config.maps.size()
+                << " x " << config.resolutions.size() << " x " << config.scenario_ids.size()
+                << " x " << config.solvers.size() << " x " << config.seeds.size();
+    }
+    if (!config.problems.empty()) {
+      std::cout << (config.maps.empty() ? "" : "; ")
+                << "problems x roadmaps x solvers x seeds = " << config.problems.size() << " x "
+                << config.roadmaps.size() << " x " << config.solvers.size() << " x "
+                << config.seeds.size();
+    }
+    std::cout << "), " << mine << " in shard " << shard.index << "/" << shard.count << "\n";
     return kExitOk;
   }
   SweepOptions options;
@@ -138,7 +146,8 @@ int run(const ExperimentOptions& o) {
 
   std::cerr << "experiment " << config.name << ": " << config.maps.size() << " maps, "
             << config.resolutions.size() << " resolutions, " << config.scenario_ids.size()
-            << " scenarios, " << config.solvers.size() << " solvers, shard " << options.shard.index
+            << " scenarios, " << config.problems.size() << " problems, " << config.roadmaps.size()
+            << " roadmaps, " << config.solvers.size() << " solvers, shard " << options.shard.index
             << "/" << options.shard.count << ", " << options.jobs << " jobs -> " << options.out_dir
             << "\n";
   g_stop.store(false);
@@ -154,6 +163,10 @@ int run(const ExperimentOptions& o) {
             << p.done << " instances run (" << p.solved << " solved, " << p.failed
             << " not solved), " << p.skipped << " already in the results, " << clock(p.elapsed_s)
             << " elapsed\n";
+  if (p.conflict_tables > 0) {
+    std::cout << p.conflict_tables << " conflict tables built (one per problem and roadmap, "
+              << "shared by its instances)\n";
+  }
   if (p.capped > 0) {
     std::cout << p.capped << " series stopped early: their scenario has fewer agents than the "
               << "sweep asks for (see the notes)\n";

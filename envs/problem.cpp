@@ -75,8 +75,38 @@ Agent robotAgent(const ProblemSetting& s, const RobotType& t, const AgentSpec& s
   return a;
 }
 
+// A conflict checker built elsewhere and shared (BuildOptions::conflicts).
+class SharedConflictChecker : public ConflictChecker {
+ public:
+  explicit SharedConflictChecker(std::shared_ptr<const ConflictChecker> tables)
+      : tables_(std::move(tables)) {}
+  std::optional<Conflict> firstConflict(const Solution& solution) const override {
+    return tables_->firstConflict(solution);
+  }
+  void conflictsWith(const Solution& solution, AgentId a, const Path& path_a,
+                     std::vector<Conflict>& out) const override {
+    tables_->conflictsWith(solution, a, path_a, out);
+  }
+  bool pathsConflict(AgentId a, const Path& pa, AgentId b, const Path& pb) const override {
+    return tables_->pathsConflict(a, pa, b, pb);
+  }
+  void conflictingStates(AgentId self, const Place& place, AgentId other,
+                         std::vector<Place>& out) const override {
+    tables_->conflictingStates(self, place, other, out);
+  }
+  void conflictingMotions(AgentId self, const Place& motion, AgentId other,
+                          std::vector<Place>& out) const override {
+    tables_->conflictingMotions(self, motion, other, out);
+  }
+  std::uint32_t robotType(AgentId a) const override { return tables_->robotType(a); }
+
+ private:
+  std::shared_ptr<const ConflictChecker> tables_;
+};
+
 std::unique_ptr<ConflictChecker> conflictChecker(const Problem& p, const BuildOptions& options) {
   const ProblemSetting& s = *p.setting;
+  if (options.conflicts) return std::make_unique<SharedConflictChecker>(options.conflicts);
   if (s.spec.roadmap.kind == RoadmapKind::Grid) {
     return std::make_unique<LatticeConflictChecker>(p.instance, p.bodies, p.edge_check,
                                                     options.termination);
@@ -131,7 +161,9 @@ Problem buildProblem(std::shared_ptr<const ProblemSetting> setting,
   p.setting = std::move(setting);
   const auto t0 = Clock::now();
   p.conflicts = conflictChecker(p, options);
-  p.representation.conflict_table_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  if (!options.conflicts) {
+    p.representation.conflict_table_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  }
   p.geometry = std::make_unique<FclGeometricModel>(p.setting->workspace, p.bodies);
   if (!grid) checkEnds(p);
   return p;

@@ -17,17 +17,17 @@
 #include <utility>
 #include <vector>
 
+#include "mrmp/conflict_checker.hpp"
 #include "mrmp/envs/movingai.hpp"
 #include "mrmp/envs/problem_spec.hpp"
 #include "mrmp/envs/robot_body.hpp"
 #include "mrmp/envs/workspace.hpp"
-#include "mrmp/conflict_checker.hpp"
 #include "mrmp/geometric_model.hpp"
 #include "mrmp/grid_map.hpp"
 #include "mrmp/instance.hpp"
-#include "mrmp/termination.hpp"
 #include "mrmp/roadmaps/build_budget.hpp"
 #include "mrmp/roadmaps/hybrid_grid_roadmap.hpp"
+#include "mrmp/termination.hpp"
 
 namespace mrmp {
 
@@ -37,6 +37,13 @@ struct BuildOptions {
   /// Checked while roadmaps, components and conflict tables are built (may be null); when it
   /// says stop, the build throws Interrupted naming the step.
   const Termination* termination = nullptr;
+  /// buildProblem: the conflict checker to use instead of building one, shared with the caller
+  /// (null: build one). Its agent a must be of the robot type of the problem's agent a, as for a
+  /// checker built for a team whose first robots are the problem's (RoadmapConflictChecker's
+  /// tables depend on the types only). A sweep builds the tables of a (problem, representation)
+  /// once and shares them with every instance of its first k robots; the problem's
+  /// representation.conflict_table_s stays 0 then.
+  std::shared_ptr<const ConflictChecker> conflicts;
 };
 
 /// What a problem plans on, as results record it.

@@ -1,6 +1,6 @@
 mrmp_add_library(experiments
-  SOURCES csv_table.cpp sweep_config.cpp series_schedule.cpp result_row.cpp results_file.cpp
-          child_process.cpp instance_runner.cpp provenance.cpp sweep_runner.cpp results_merge.cpp
+  SOURCES csv_table.cpp sweep_config.cpp sweep_problems.cpp series_schedule.cpp result_row.cpp
+          results_file.cpp child_process.cpp instance_runner.cpp provenance.cpp sweep_runner.cpp results_merge.cpp
           map_topology.cpp svg_plot.cpp report_data.cpp report_figures.cpp report_index.cpp
           report_ompl_log.cpp report.cpp advice_data.cpp
   DEPS mrmp::core mrmp::envs mrmp::solvers mrmp::analysis

@@ -1,8 +1,10 @@
 #include "mrmp/experiments/instance_runner.hpp"
 
+#include <chrono>
 #include <csignal>
 #include <cstring>
 
+#include "mrmp/envs/roadmap_conflict_checker.hpp"
 #include "mrmp/error.hpp"
 #include "mrmp/experiments/csv_table.hpp"
 #include "mrmp/solvers/solver_registry.hpp"
@@ -26,12 +28,119 @@ ResultRow instanceRow(const InstanceTask& task, const std::string& status) {
   row.seed = s.seed;
   row.time_limit = task.time_limit_s;
   row.edge_check = task.edge_check == EdgeCheck::Swept ? "swept" : "midpoint";
+  row.roadmap = s.roadmap.kindName();
+  row.roadmap_params = s.roadmap.paramsText();
   return row;
+}
+
+void recordRepresentation(ResultRow& row, const Representation& r) {
+  row.roadmap_vertices = r.vertices;
+  row.roadmap_edges = r.edges;
+  row.roadmap_s = r.roadmap_s;
+}
+
+namespace {
+
+/// Solves `problem` and fills in the row's statistics, cost and validity.
+InstanceOutcome solveProblem(const InstanceTask& task, const Problem& problem, Solver& solver,
+                             const Termination& termination, DistanceCache* distances,
+                             InstanceOutcome out) {
+  const SolveInput input{problem.instance, *problem.conflicts, termination, distances};
+  const SolveResult result = solver.solve(input);
+  ResultRow& row = out.row;
+  row.status = toString(result.status);
+  const SolveStats& s = result.stats;
+  row.time_s = s.runtime_s;
+  row.evaluated_nodes = s.hl_expanded;
+  row.total_nodes = s.hl_generated;
+  row.ll_searches = s.ll_searches;
+  row.ll_expanded = s.ll_expanded;
+  row.ll_generated = s.ll_generated;
+  row.low_level_s = s.low_level_s;
+  row.conflicts_s = s.conflicts_s;
+  if (result.solved()) {
+    row.soc_steps = sumOfCosts(result.solution);
+    row.cost = double(*row.soc_steps) / problem.cost_unit;
+    row.makespan = makespan(result.solution);
+    ValidationOptions options;
+    options.edge_check = task.edge_check;
+    const ValidationResult v =
+        validateSolution(problem.instance, result.solution, *problem.geometry, options);
+    row.valid = v.valid;
+    if (!v.valid) out.message = "invalid solution: " + v.violation;
+  }
+  return out;
+}
+
+}  // namespace
+
+SharedProblem buildSharedProblem(const ProblemSpec& spec, const Termination* termination) {
+  BuildOptions options;
+  options.termination = termination;
+  SharedProblem out;
+  out.setting = buildSetting(spec, options);
+  const ProblemSetting& s = *out.setting;
+  Instance team;
+  std::vector<std::shared_ptr<const RobotBody>> bodies;
+  for (const AgentSpec& a : spec.agents) {
+    const int type = s.typeOf(a.robot);
+    if (type < 0) throw InputError("robot " + a.name + ": not a robot type of the setting");
+    Agent agent;
+    agent.name = a.name;
+    agent.roadmap = s.types[std::size_t(type)].roadmap;
+    agent.start = agent.goal = 0;  // the tables do not depend on starts and goals
+    team.agents.push_back(std::move(agent));
+    bodies.push_back(s.types[std::size_t(type)].body);
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    out.conflicts = std::make_shared<RoadmapConflictChecker>(team, bodies, spec.edge_check,
+                                                             termination, options.budget);
+  } catch (const BudgetError& e) {
+    throw BudgetError(spec.source.empty() ? std::string(e.what()) : spec.source + ": " + e.what());
+  }
+  out.conflict_table_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+InstanceOutcome runProblemInstance(const InstanceTask& task, const SharedProblem& shared,
+                                   DistanceCache* distances) {
+  InstanceOutcome out;
+  out.row = instanceRow(task, row_status::kError);
+  recordRepresentation(out.row, shared.setting->representation);
+  out.row.conflict_table_s = shared.conflict_table_s;
+  Termination termination;
+  termination.setTimeLimit(task.time_limit_s);
+  termination.setStopFlag(task.stop);
+  Problem problem;
+  std::unique_ptr<Solver> solver;
+  try {
+    solver = makeSolver(task.series->solver, task.series->params);
+    const std::vector<AgentSpec>& team = shared.setting->spec.agents;
+    if (task.agents > int(team.size())) {
+      throw InputError("the problem has " + std::to_string(team.size()) + " robots");
+    }
+    BuildOptions options;
+    options.termination = &termination;
+    options.conflicts = shared.conflicts;
+    problem = buildProblem(shared.setting, {team.begin(), team.begin() + task.agents}, options);
+  } catch (const InputError& e) {
+    out.message = e.what();
+    return out;
+  } catch (const Interrupted& e) {
+    out.row.status = toString(e.reason() == StopReason::Interrupted ? SolveStatus::Interrupted
+                                                                    : SolveStatus::Timeout);
+    out.message = std::string("stopped during setup: ") + e.what();
+    return out;
+  }
+  return solveProblem(task, problem, *solver, termination, distances, std::move(out));
 }
 
 InstanceOutcome runInstance(const InstanceTask& task, std::shared_ptr<const ProblemSetting> setting,
                             const Scenario& scenario, DistanceCache* distances) {
   InstanceOutcome out;
+  const Representation representation = setting->representation;
   // As for `mrmp solve`, the limit covers the instance's own setup (its conflict checker) and
   // the search; the shared setting and distance tables were built once, before.
   Termination termination;
@@ -52,41 +161,21 @@ InstanceOutcome runInstance(const InstanceTask& task, std::shared_ptr<const Prob
     problem = buildProblem(std::move(setting), agents, options);
   } catch (const InputError& e) {
     out.row = instanceRow(task, row_status::kError);
+    recordRepresentation(out.row, representation);
     out.message = e.what();
     return out;
   } catch (const Interrupted& e) {
     out.row =
         instanceRow(task, toString(e.reason() == StopReason::Interrupted ? SolveStatus::Interrupted
                                                                          : SolveStatus::Timeout));
+    recordRepresentation(out.row, representation);
     out.message = std::string("stopped during setup: ") + e.what();
     return out;
   }
-  const SolveInput input{problem.instance, *problem.conflicts, termination, distances};
-  const SolveResult result = solver->solve(input);
-
-  out.row = instanceRow(task, toString(result.status));
-  ResultRow& row = out.row;
-  const SolveStats& s = result.stats;
-  row.time_s = s.runtime_s;
-  row.evaluated_nodes = s.hl_expanded;
-  row.total_nodes = s.hl_generated;
-  row.ll_searches = s.ll_searches;
-  row.ll_expanded = s.ll_expanded;
-  row.ll_generated = s.ll_generated;
-  row.low_level_s = s.low_level_s;
-  row.conflicts_s = s.conflicts_s;
-  if (result.solved()) {
-    row.soc_steps = sumOfCosts(result.solution);
-    row.cost = double(*row.soc_steps) / double(task.series->resolution);
-    row.makespan = makespan(result.solution);
-    ValidationOptions options;
-    options.edge_check = task.edge_check;
-    const ValidationResult v =
-        validateSolution(problem.instance, result.solution, *problem.geometry, options);
-    row.valid = v.valid;
-    if (!v.valid) out.message = "invalid solution: " + v.violation;
-  }
-  return out;
+  out.row = instanceRow(task, row_status::kError);
+  recordRepresentation(out.row, problem.representation);
+  out.row.conflict_table_s = problem.representation.conflict_table_s;
+  return solveProblem(task, problem, *solver, termination, distances, std::move(out));
 }
 
 std::string encodeOutcome(const InstanceOutcome& outcome) {

@@ -26,6 +26,22 @@ struct InstanceTask {
   std::string chosen;
 };
 
+/// The part of a robot problem's instances that a sweep builds once per (problem,
+/// representation) in the parent process and shares (copy-on-write) with every child: the
+/// setting, built with every robot of the problem (PRMs hold all their starts and goals), and the
+/// conflict tables of its robot types, whose agent i is the problem's robot i.
+struct SharedProblem {
+  std::shared_ptr<const ProblemSetting> setting;     ///< roadmaps of every robot type
+  std::shared_ptr<const ConflictChecker> conflicts;  ///< tables for every robot, by index
+  double conflict_table_s = 0.0;                     ///< seconds to build `conflicts`
+};
+
+/// Builds the SharedProblem of `spec` (a prm, prm_star or lattice problem): buildSetting, then a
+/// RoadmapConflictChecker for one agent per robot of the spec (its roadmap and body; the tables
+/// depend on the robot types only). Throws as buildSetting and the checker do (InputError,
+/// BudgetError, Interrupted when `termination`, may be null, says stop).
+SharedProblem buildSharedProblem(const ProblemSpec& spec, const Termination* termination);
+
 /// What running an instance gives: its row (without provenance and peak memory) and, for an
 /// error, a one-line message.
 struct InstanceOutcome {
@@ -47,6 +63,18 @@ ResultRow instanceRow(const InstanceTask& task, const std::string& status);
 /// (the caller records out of memory). `distances` may be null.
 InstanceOutcome runInstance(const InstanceTask& task, std::shared_ptr<const ProblemSetting> setting,
                             const Scenario& scenario, DistanceCache* distances);
+
+/// Builds the problem of the first `task.agents` robots of `shared` (its conflict tables shared,
+/// not rebuilt), solves and validates it as runInstance does. The row records the
+/// representation (`task.series->roadmap`, the setting's vertex and edge counts, its build time
+/// and `shared.conflict_table_s`); costs are in timesteps. An instance that cannot be built
+/// (InputError: a start the roadmap does not connect to its goal, robots colliding at their
+/// starts) is an `error` row with the message.
+InstanceOutcome runProblemInstance(const InstanceTask& task, const SharedProblem& shared,
+                                   DistanceCache* distances);
+
+/// Sets the representation columns of `row` from `representation` (counts and roadmap time).
+void recordRepresentation(ResultRow& row, const Representation& representation);
 
 /// The outcome of a child process that ran `task` and sent encodeOutcome's text: that outcome
 /// when it exited normally; otherwise a `killed` row (we killed it), an `out_of_memory` row (a

@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cstdlib>
@@ -165,14 +166,22 @@ ReportOutcome writeReport(const ReportOptions& options) {
   const std::vector<SummaryRow> summary = summarize(
       data, [&](const std::string& m, int r) { return maps.vertices(m, r); }, options.scenarios);
 
+  // Grid-only results keep the study's columns; other representations add a roadmap column.
+  const bool representations = std::any_of(summary.begin(), summary.end(),
+                                           [](const SummaryRow& s) { return !s.roadmap.empty(); });
   CsvTable table;
   table.header = {"map",        "resolution", "vertices",        "algorithm",
                   "min_agents", "max_agents", "instances_solved"};
+  if (representations) table.header.insert(table.header.begin() + 2, "roadmap");
   for (const SummaryRow& s : summary) {
     table.rows.push_back({s.map, std::to_string(s.resolution),
                           s.vertices ? std::to_string(*s.vertices) : "", s.algorithm,
                           std::to_string(s.min_agents), std::to_string(s.max_agents),
                           std::to_string(s.instances_solved)});
+    if (representations) {
+      table.rows.back().insert(table.rows.back().begin() + 2,
+                               s.roadmap.empty() ? "grid" : s.roadmap);
+    }
   }
   writeCsv(table, (out / "summary.csv").string());
   writeText(out / "summary.md",
@@ -231,19 +240,31 @@ ReportOutcome writeReport(const ReportOptions& options) {
     }
     index.sections.push_back(std::move(section));
   };
+  // Grid rows by topology group and by map, as in the study; rows of other representations
+  // by problem and representation.
   for (const std::string& group : topologyGroups()) {
     std::vector<const ReportRecord*> records;
     for (const ReportRecord& r : data.records) {
-      if (topologyGroup(r.map) == group) records.push_back(&r);
+      if (r.roadmap.empty() && topologyGroup(r.map) == group) records.push_back(&r);
     }
     if (!records.empty()) addFigures("group " + group, "group-" + group, records);
   }
   for (const std::string& map : orderedMaps(data)) {
-    std::vector<const ReportRecord*> records;
+    std::map<std::string, std::vector<const ReportRecord*>> by_roadmap;  // by roadmap_order
+    std::map<std::string, std::string> labels;
     for (const ReportRecord& r : data.records) {
-      if (r.map == map) records.push_back(&r);
+      if (r.map != map) continue;
+      by_roadmap[r.roadmap_order].push_back(&r);
+      labels[r.roadmap_order] = r.roadmap;
     }
-    addFigures(map + " (" + topologyGroup(map) + ")", "map-" + map, records);
+    for (const auto& [order, records] : by_roadmap) {
+      const std::string& label = labels[order];
+      if (label.empty()) {
+        addFigures(map + " (" + topologyGroup(map) + ")", "map-" + map, records);
+      } else {
+        addFigures(map + " " + label, "problem-" + map + "-" + label, records);
+      }
+    }
   }
   std::string markdown = indexMarkdown(index);
   std::string html = indexHtml(index);

@@ -5,6 +5,7 @@
 #include <charconv>
 #include <map>
 #include <set>
+#include <tuple>
 
 #include "mrmp/error.hpp"
 #include "mrmp/experiments/csv_table.hpp"
@@ -46,6 +47,27 @@ std::uint64_t toCount(const CsvTable& t, std::size_t row, std::size_t col) {
   if (!s.empty() && ec == std::errc() && end == s.data() + s.size()) return v;
   throw ParseError(t.file, t.lines[row],
                    "column " + t.header[col] + ": expected a whole number, got '" + s + "'");
+}
+
+/// A key that sorts representations by kind (prm, prm_star, lattice), then parameter by
+/// parameter, numbers by value.
+std::string representationOrder(const std::string& kind, const std::string& params) {
+  const std::string kinds[] = {"prm", "prm_star", "lattice"};
+  const auto rank = std::find(std::begin(kinds), std::end(kinds), kind) - std::begin(kinds);
+  std::string key = std::to_string(rank) + kind;
+  std::size_t begin = 0;
+  while (begin <= params.size()) {
+    const std::size_t end = std::min(params.find(';', begin), params.size());
+    const std::string item = params.substr(begin, end - begin);
+    const std::string value = item.substr(std::min(item.size(), item.find('=') + 1));
+    const bool digits = !value.empty() && std::all_of(value.begin(), value.end(), [](char c) {
+      return std::isdigit(static_cast<unsigned char>(c));
+    });
+    key += "|" + item.substr(0, item.size() - value.size()) +
+           (digits && value.size() < 20 ? std::string(20 - value.size(), '0') : "") + value;
+    begin = end + 1;
+  }
+  return key;
 }
 
 int solverRank(const std::string& label) {
@@ -92,6 +114,9 @@ ReportData loadReportData(const std::string& path) {
   const int git = t.column("git_revision");
   const int host = t.column("host");
   const int timestamp = t.column("timestamp");
+  const int roadmap = t.column("roadmap");
+  const int roadmap_params = t.column("roadmap_params");
+  const int roadmap_vertices = t.column("roadmap_vertices");
   data.study_format = status < 0;
   // A column's field in row i, or empty when the file has no such column.
   const auto field = [&t](std::size_t i, int c) -> const std::string& {
@@ -145,6 +170,13 @@ ReportData loadReportData(const std::string& path) {
     r.params = field(i, params);
     r.seed = field(i, seed);
     if (!field(i, time_limit).empty()) r.time_limit_s = toDouble(t, i, std::size_t(time_limit));
+    if (const std::string& kind = field(i, roadmap); !kind.empty() && kind != "grid") {
+      r.roadmap = kind + " " + field(i, roadmap_params);
+      r.roadmap_order = representationOrder(kind, field(i, roadmap_params));
+    }
+    if (!field(i, roadmap_vertices).empty()) {
+      r.roadmap_vertices = std::size_t(toCount(t, i, std::size_t(roadmap_vertices)));
+    }
 
     ReportSettings& st = data.settings;
     if (params >= 0) st.params[r.solver].insert(r.params);
@@ -226,15 +258,23 @@ std::vector<SummaryRow> summarize(const ReportData& data, const VertexCount& ver
   // map -> scenarios present at any resolution for any solver (the study's files list only
   // solved instances, so a scenario no solver solved at some r is still known from the others);
   // (map, r) -> solver -> scenario -> largest count solved.
+  // A cell is (map, representation order, r): grid rows (order "") first, as in the study.
+  using Cell = std::tuple<std::string, std::string, int>;
   std::map<std::string, std::set<std::string>> present;
   std::map<std::string, std::set<std::string>> seeds;
-  std::set<std::pair<std::string, int>> cells;
-  std::map<std::pair<std::string, int>, std::map<std::string, std::map<std::string, int>>> best;
-  std::map<std::pair<std::string, int>, std::map<std::string, std::size_t>> solved;
+  std::set<Cell> cells;
+  std::map<Cell, std::map<std::string, std::map<std::string, int>>> best;
+  std::map<Cell, std::map<std::string, std::size_t>> solved;
+  std::map<Cell, std::string> labels;
+  std::map<Cell, std::size_t> recorded_vertices;
   for (const ReportRecord& r : data.records) {
-    const auto key = std::make_pair(r.map, r.resolution);
+    const Cell key{r.map, r.roadmap_order, r.resolution};
     const std::string unit = canonical(r.unit);
     cells.insert(key);
+    labels[key] = r.roadmap;
+    if (r.roadmap_vertices) {
+      recorded_vertices[key] = std::max(recorded_vertices[key], *r.roadmap_vertices);
+    }
     present[r.map].insert(unit);
     seeds[r.map].insert(split(unit).second);
     if (!r.solved) continue;
@@ -251,9 +291,9 @@ std::vector<SummaryRow> summarize(const ReportData& data, const VertexCount& ver
   if (data.study_format) {
     // Only solved instances have rows: a map without any at some resolution solved nothing there.
     std::set<int> resolutions;
-    for (const auto& cell : cells) resolutions.insert(cell.second);
+    for (const auto& cell : cells) resolutions.insert(std::get<2>(cell));
     for (const auto& [map, units] : present) {
-      for (const int r : resolutions) cells.insert({map, r});
+      for (const int r : resolutions) cells.insert({map, "", r});
     }
   }
   if (!scenarios.empty()) {
@@ -267,13 +307,21 @@ std::vector<SummaryRow> summarize(const ReportData& data, const VertexCount& ver
   }
   std::vector<SummaryRow> out;
   for (const std::string& map : orderedMaps(data)) {
-    for (auto it = cells.lower_bound({map, 0}); it != cells.end() && it->first == map; ++it) {
-      const int r = it->second;
-      const std::optional<std::size_t> n = vertices ? vertices(map, r) : std::nullopt;
+    for (auto it = cells.lower_bound({map, "", 0}); it != cells.end() && std::get<0>(*it) == map;
+         ++it) {
+      const int r = std::get<2>(*it);
+      const std::string& roadmap = labels[*it];
+      std::optional<std::size_t> n;
+      if (!roadmap.empty()) {
+        if (const auto v = recorded_vertices.find(*it); v != recorded_vertices.end()) n = v->second;
+      } else if (vertices) {
+        n = vertices(map, r);
+      }
       for (const std::string& solver : data.solvers) {
         SummaryRow row;
         row.map = map;
         row.resolution = r;
+        row.roadmap = roadmap;
         row.vertices = n;
         row.algorithm = solver;
         const auto& by_unit = best[*it][solver];

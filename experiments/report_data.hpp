@@ -32,6 +32,11 @@ struct ReportRecord {
   std::string params;                  ///< "k=v;k=v" (empty when not recorded)
   std::string seed;                    ///< empty when not recorded
   std::optional<double> time_limit_s;  ///< when recorded
+  /// The representation when not a grid roadmap: "prm vertices=100;k=10;seed=1" (the roadmap
+  /// and roadmap_params columns); empty for grid roadmaps and files without the columns.
+  std::string roadmap;
+  std::string roadmap_order;  ///< sorts representations: kind, then parameters by value
+  std::optional<std::size_t> roadmap_vertices;  ///< the roadmap_vertices column, when given
 };
 
 /// The sweep's settings, gathered from the provenance columns of its rows (result_row.hpp); every
@@ -80,6 +85,7 @@ ReportData loadReportData(const std::string& path);
 struct SummaryRow {
   std::string map;
   int resolution = 1;
+  std::string roadmap;  ///< the representation (ReportRecord::roadmap), empty for grids
   std::optional<std::size_t> vertices;  ///< roadmap vertices, when the map is at hand
   std::string algorithm;                ///< solver label
   int min_agents = 0;  ///< smallest over the scenarios present of the largest count solved
@@ -94,7 +100,9 @@ using VertexCount = std::function<std::optional<std::size_t>(const std::string&,
 /// other), by name within a group.
 std::vector<std::string> orderedMaps(const ReportData& data);
 
-/// The summary of every (map, resolution) with rows, for every solver (in the study's format,
+/// The summary of every (map, resolution) with rows - (problem, representation) for rows of
+/// other roadmaps than grids, after the map's grid rows, whose vertices are the largest
+/// roadmap_vertices of their rows - for every solver (in the study's format,
 /// where only solved instances have rows, every map at every resolution of the file). Each
 /// cell's minimum and maximum run over the map's scenarios: `scenarios` when given (e.g. the
 /// study's 1-25), else every scenario any row of the map has, at any resolution and for any

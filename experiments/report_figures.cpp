@@ -34,7 +34,10 @@ std::vector<int> resolutionsOf(const std::vector<const ReportRecord*>& records) 
   return {rs.begin(), rs.end()};
 }
 
-std::string seriesLabel(const std::string& solver, int r) {
+/// "CBS r=2"; for another representation than a grid (the figure's title names it) "CBS".
+std::string seriesLabel(const std::string& solver, int r,
+                        const std::vector<const ReportRecord*>& records) {
+  if (!records.empty() && !records.front()->roadmap.empty()) return solverDisplayName(solver);
   return solverDisplayName(solver) + " r=" + std::to_string(r);
 }
 
@@ -101,7 +104,7 @@ SvgPlot runtimePlot(const std::vector<const ReportRecord*>& records,
       if (times.empty()) continue;
       std::sort(times.begin(), times.end());
       PlotSeries s;
-      s.label = seriesLabel(solvers[si], rs[ri]);
+      s.label = seriesLabel(solvers[si], rs[ri], records);
       s.color = style.color;
       s.marker = style.marker;
       s.max_markers = 6;
@@ -144,7 +147,7 @@ SvgPlot successPlot(const std::vector<const ReportRecord*>& records,
       }
       if (solved_at.empty()) continue;
       PlotSeries s;
-      s.label = seriesLabel(solvers[si], rs[ri]);
+      s.label = seriesLabel(solvers[si], rs[ri], records);
       s.color = style.color;
       s.marker = style.marker;
       s.dash = resolutionDash(ri);

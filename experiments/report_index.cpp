@@ -94,11 +94,20 @@ std::vector<Setting> settingsOf(const ReportIndex& index) {
 
 std::string td(const std::string& text) { return "<td>" + xmlEscape(text) + "</td>"; }
 
+/// Whether any row is of another representation than a grid (the tables add a roadmap column).
+bool hasRepresentations(const std::vector<SummaryRow>& rows) {
+  return std::any_of(rows.begin(), rows.end(),
+                     [](const SummaryRow& r) { return !r.roadmap.empty(); });
+}
+
 std::string summaryHtml(const std::vector<SummaryRow>& rows,
                         const std::vector<std::string>& solvers) {
+  const bool representations = hasRepresentations(rows);
   std::string h =
       "<table class=\"summary\">\n<thead>\n<tr><th rowspan=\"2\">map</th>"
-      "<th rowspan=\"2\">r</th><th rowspan=\"2\">vertices</th>";
+      "<th rowspan=\"2\">r</th>" +
+      std::string(representations ? "<th rowspan=\"2\">roadmap</th>" : "") +
+      "<th rowspan=\"2\">vertices</th>";
   for (const std::string& s : solvers) {
     h += "<th colspan=\"3\">" + xmlEscape(solverDisplayName(s)) + "</th>";
   }
@@ -108,6 +117,7 @@ std::string summaryHtml(const std::vector<SummaryRow>& rows,
   for (std::size_t i = 0; !solvers.empty() && i < rows.size(); i += solvers.size()) {
     const SummaryRow& first = rows[i];
     h += "<tr>" + td(first.map) + td(std::to_string(first.resolution)) +
+         (representations ? td(first.roadmap.empty() ? "grid" : first.roadmap) : "") +
          td(first.vertices ? std::to_string(*first.vertices) : "");
     for (std::size_t j = 0; j < solvers.size() && i + j < rows.size(); ++j) {
       const SummaryRow& r = rows[i + j];
@@ -137,8 +147,9 @@ const char* const kStyle =
 
 std::string summaryMarkdown(const std::vector<SummaryRow>& rows,
                             const std::vector<std::string>& solvers) {
-  std::string md = "| map | r | vertices |";
-  std::string rule = "|---|---:|---:|";
+  const bool representations = hasRepresentations(rows);
+  std::string md = representations ? "| map | r | roadmap | vertices |" : "| map | r | vertices |";
+  std::string rule = representations ? "|---|---:|---|---:|" : "|---|---:|---:|";
   for (const auto& s : solvers) {
     md += " " + solverDisplayName(s) + " min | " + solverDisplayName(s) + " max |";
     rule += "---:|---:|";
@@ -148,6 +159,7 @@ std::string summaryMarkdown(const std::vector<SummaryRow>& rows,
   for (std::size_t i = 0; i < rows.size(); i += solvers.size()) {
     const SummaryRow& first = rows[i];
     md += "| " + first.map + " | " + std::to_string(first.resolution) + " | " +
+          (representations ? (first.roadmap.empty() ? "grid" : first.roadmap) + " | " : "") +
           (first.vertices ? std::to_string(*first.vertices) : "") + " |";
     for (std::size_t j = 0; j < solvers.size() && i + j < rows.size(); ++j) {
       md += " " + std::to_string(rows[i + j].min_agents) + " | " +

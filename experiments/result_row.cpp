@@ -8,8 +8,8 @@
 #include <system_error>
 #include <type_traits>
 
-#include "mrmp/experiments/series_schedule.hpp"
 #include "mrmp/error.hpp"
+#include "mrmp/experiments/series_schedule.hpp"
 
 namespace mrmp {
 namespace {
@@ -48,6 +48,7 @@ enum class Kind {
   Status,     ///< isKnownStatus
   Valid,      ///< true or false
   EdgeCheck,  ///< midpoint or swept
+  Roadmap,    ///< grid, prm, prm_star or lattice
 };
 
 struct ColumnRule {
@@ -84,6 +85,12 @@ const ColumnRule* ruleOf(const std::string& column) {
       {"git_revision", {Kind::Text, true}},
       {"host", {Kind::Text, true}},
       {"timestamp", {Kind::Text, true}},
+      {"roadmap", {Kind::Roadmap, true}},
+      {"roadmap_params", {Kind::Text, true}},
+      {"roadmap_vertices", {Kind::Count, true}},
+      {"roadmap_edges", {Kind::Count, true}},
+      {"roadmap_s", {Kind::Number, true}},
+      {"conflict_table_s", {Kind::Number, true}},
   };
   const auto it = kRules.find(column);
   return it == kRules.end() ? nullptr : &it->second;
@@ -131,13 +138,32 @@ class FieldReader {
 
 const std::vector<std::string>& resultColumns() {
   static const std::vector<std::string> kColumns = {
-      "map_name",    "resolution",  "scenario",        "algorithm",    "agents",
-      "time",        "cost",        "evaluated_nodes", "total_nodes",  "status",
-      "soc_steps",   "makespan",    "ll_searches",     "ll_expanded",  "ll_generated",
-      "low_level_s", "conflicts_s", "peak_rss_mb",     "valid",        "params",
-      "seed",        "time_limit",  "edge_check",      "git_revision", "host",
-      "timestamp"};
+      "map_name",       "resolution",       "scenario",
+      "algorithm",      "agents",           "time",
+      "cost",           "evaluated_nodes",  "total_nodes",
+      "status",         "soc_steps",        "makespan",
+      "ll_searches",    "ll_expanded",      "ll_generated",
+      "low_level_s",    "conflicts_s",      "peak_rss_mb",
+      "valid",          "params",           "seed",
+      "time_limit",     "edge_check",       "git_revision",
+      "host",           "timestamp",        "roadmap",
+      "roadmap_params", "roadmap_vertices", "roadmap_edges",
+      "roadmap_s",      "conflict_table_s"};
   return kColumns;
+}
+
+const std::vector<std::string>& gridResultColumns() {
+  static const std::vector<std::string> kColumns(resultColumns().begin(),
+                                                 resultColumns().begin() + 26);
+  return kColumns;
+}
+
+bool isResultsHeader(const std::vector<std::string>& header) {
+  return header == resultColumns() || header == gridResultColumns();
+}
+
+std::vector<std::string> gridRepresentationFields(const std::string& resolution) {
+  return {"grid", "resolution=" + resolution, "", "", "", ""};
 }
 
 std::vector<std::string> toFields(const ResultRow& r) {
@@ -166,7 +192,13 @@ std::vector<std::string> toFields(const ResultRow& r) {
           r.edge_check,
           r.git_revision,
           r.host,
-          r.timestamp};
+          r.timestamp,
+          r.roadmap,
+          r.roadmap_params,
+          optional(r.roadmap_vertices),
+          optional(r.roadmap_edges),
+          optional(r.roadmap_s),
+          optional(r.conflict_table_s)};
 }
 
 bool isKnownStatus(const std::string& status) {
@@ -226,6 +258,10 @@ std::string resultFieldError(const std::string& column, const std::string& value
       return value == "midpoint" || value == "swept"
                  ? std::string()
                  : "expected midpoint or swept, got " + quoted(value);
+    case Kind::Roadmap:
+      return value == "grid" || value == "prm" || value == "prm_star" || value == "lattice"
+                 ? std::string()
+                 : "expected grid, prm, prm_star or lattice, got " + quoted(value);
   }
   return {};
 }
@@ -246,10 +282,14 @@ void checkResultTable(const CsvTable& table) {
   }
 }
 
-ResultRow rowFromFields(const std::vector<std::string>& fields) {
-  if (fields.size() != resultColumns().size()) {
+ResultRow rowFromFields(const std::vector<std::string>& given) {
+  if (given.size() != resultColumns().size() && given.size() != gridResultColumns().size()) {
     throw InputError("expected " + std::to_string(resultColumns().size()) + " fields, got " +
-                     std::to_string(fields.size()));
+                     std::to_string(given.size()));
+  }
+  std::vector<std::string> fields = given;
+  if (fields.size() == gridResultColumns().size()) {
+    for (std::string& f : gridRepresentationFields(fields[1])) fields.push_back(std::move(f));
   }
   for (std::size_t i = 0; i < fields.size(); ++i) {
     const std::string& column = resultColumns()[i];
@@ -297,11 +337,31 @@ ResultRow rowFromFields(const std::vector<std::string>& fields) {
   r.git_revision = f.text();
   r.host = f.text();
   r.timestamp = f.text();
+  r.roadmap = f.text();
+  if (r.roadmap.empty()) r.roadmap = "grid";
+  r.roadmap_params = f.text();
+  if (f.empty())
+    f.skip();
+  else
+    r.roadmap_vertices = f.count();
+  if (f.empty())
+    f.skip();
+  else
+    r.roadmap_edges = f.count();
+  if (f.empty())
+    f.skip();
+  else
+    r.roadmap_s = f.real();
+  if (f.empty())
+    f.skip();
+  else
+    r.conflict_table_s = f.real();
   return r;
 }
 
 std::string rowSeriesKey(const ResultRow& row) {
-  return seriesKey(row.map_name, row.resolution, row.scenario, row.algorithm, row.params, row.seed);
+  return seriesKey(row.map_name, row.resolution, row.scenario, row.algorithm, row.params, row.seed,
+                   row.roadmap, row.roadmap_params);
 }
 
 }  // namespace mrmp

@@ -49,6 +49,17 @@ struct ResultRow {
   std::string git_revision;
   std::string host;
   std::string timestamp;  ///< UTC, ISO 8601
+  /// The representation: grid, prm, prm_star or lattice (rows of older files: grid).
+  std::string roadmap = "grid";
+  /// Its parameters, "resolution=R" or "vertices=V;k=K;seed=S" (RoadmapVariant::paramsText);
+  /// rows of older files: "resolution=<resolution>".
+  std::string roadmap_params;
+  std::optional<std::uint64_t> roadmap_vertices;  ///< the roadmaps' vertices (all robot types)
+  std::optional<std::uint64_t> roadmap_edges;     ///< the roadmaps' edges (all robot types)
+  std::optional<double> roadmap_s;  ///< seconds to build the roadmaps (once per setting)
+  /// Seconds to build the conflict table the instance used: for robot problems built once per
+  /// (problem, representation) and shared by its instances; for grids the instance's own.
+  std::optional<double> conflict_table_s;
 
   /// Whether the instance was solved.
   bool solved() const noexcept { return status == "solved"; }
@@ -57,8 +68,20 @@ struct ResultRow {
 /// The column names, in file order: map_name, resolution, scenario, algorithm, agents, time,
 /// cost, evaluated_nodes, total_nodes, status, soc_steps, makespan, ll_searches, ll_expanded,
 /// ll_generated, low_level_s, conflicts_s, peak_rss_mb, valid, params, seed, time_limit,
-/// edge_check, git_revision, host, timestamp.
+/// edge_check, git_revision, host, timestamp, roadmap, roadmap_params, roadmap_vertices,
+/// roadmap_edges, roadmap_s, conflict_table_s.
 const std::vector<std::string>& resultColumns();
+
+/// The columns of results files written before the representation columns: resultColumns()
+/// up to timestamp (a prefix of it). Such files still load (rows of grid sweeps).
+const std::vector<std::string>& gridResultColumns();
+
+/// Whether `header` is resultColumns() or gridResultColumns().
+bool isResultsHeader(const std::vector<std::string>& header);
+
+/// The fields of the representation columns for a row of an older file (grid at `resolution`):
+/// grid, resolution=R and empty counts and times.
+std::vector<std::string> gridRepresentationFields(const std::string& resolution);
 
 /// The row's fields, in resultColumns() order (empty fields for absent values).
 std::vector<std::string> toFields(const ResultRow& row);
@@ -75,7 +98,8 @@ bool isKnownStatus(const std::string& status);
 /// midpoint or swept.
 std::string resultFieldError(const std::string& column, const std::string& value);
 
-/// The row of `fields` (resultColumns() order). Throws InputError for a bad field count or a
+/// The row of `fields` (resultColumns() order, or gridResultColumns() for rows of older files:
+/// a grid representation at the row's resolution). Throws InputError for a bad field count or a
 /// field resultFieldError rejects, naming the column.
 ResultRow rowFromFields(const std::vector<std::string>& fields);
 

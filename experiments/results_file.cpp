@@ -8,8 +8,8 @@
 #include <cerrno>
 #include <cstring>
 
-#include "mrmp/experiments/csv_table.hpp"
 #include "mrmp/error.hpp"
+#include "mrmp/experiments/csv_table.hpp"
 
 namespace mrmp {
 namespace {
@@ -70,10 +70,11 @@ ResultsFile::ResultsFile(std::string path) : path_(std::move(path)) {
       return;
     }
     const CsvTable table = readCsv(path_);
-    if (table.header != resultColumns()) {
+    if (!isResultsHeader(table.header)) {
       throw ParseError(path_, 1,
                        "header differs from this version's results columns (use another --out)");
     }
+    columns_ = table.header.size();
     for (std::size_t i = 0; i < table.rows.size(); ++i) {
       try {
         existing_.push_back(rowFromFields(table.rows[i]));
@@ -91,6 +92,18 @@ ResultsFile::~ResultsFile() {
   if (fd_ >= 0) ::close(fd_);
 }
 
-void ResultsFile::append(const ResultRow& row) { writeAll(fd_, csvLine(toFields(row)), path_); }
+void ResultsFile::append(const ResultRow& row) {
+  std::vector<std::string> fields = toFields(row);
+  if (columns_ < fields.size()) {
+    // A file of an older version, without the representation columns: grid rows only, which
+    // the columns it has identify.
+    if (row.roadmap != "grid") {
+      throw InputError(path_ + ": written by an older version without the roadmap columns; " +
+                       "run sweeps of robot problems into another --out");
+    }
+    fields.resize(columns_);
+  }
+  writeAll(fd_, csvLine(fields), path_);
+}
 
 }  // namespace mrmp

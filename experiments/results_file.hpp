@@ -19,7 +19,8 @@ namespace mrmp {
 class ResultsFile {
  public:
   /// Opens (creating) `path`. Throws InputError naming the file when it cannot be opened, or
-  /// ParseError when it holds another header or a malformed row.
+  /// ParseError when it holds another header or a malformed row. A file of an older version
+  /// (gridResultColumns()) is read and appended to in its own columns.
   explicit ResultsFile(std::string path);
   /// Closes the file.
   ~ResultsFile();
@@ -30,12 +31,14 @@ class ResultsFile {
   const std::string& path() const noexcept { return path_; }
   /// The rows the file held when opened.
   const std::vector<ResultRow>& existing() const noexcept { return existing_; }
-  /// Appends `row` with a single write(). Throws InputError when the write fails.
+  /// Appends `row` with a single write(). Throws InputError when the write fails, or when the
+  /// file has the older columns and the row's representation is not a grid.
   void append(const ResultRow& row);
 
  private:
   std::string path_;
   int fd_ = -1;
+  std::size_t columns_ = resultColumns().size();  // of the file's header
   std::vector<ResultRow> existing_;
 };
 

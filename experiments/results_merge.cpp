@@ -4,8 +4,8 @@
 #include <cstdlib>
 #include <set>
 
-#include "mrmp/experiments/result_row.hpp"
 #include "mrmp/error.hpp"
+#include "mrmp/experiments/result_row.hpp"
 
 namespace mrmp {
 namespace {
@@ -35,7 +35,7 @@ std::vector<std::size_t> instanceKeyColumns(const CsvTable& table) {
   for (const char* name : {"map_name", "resolution", "scenario", "algorithm"}) {
     out.push_back(table.requireColumn(name));
   }
-  for (const char* name : {"params", "seed"}) {
+  for (const char* name : {"params", "seed", "roadmap", "roadmap_params"}) {
     if (table.column(name) >= 0) out.push_back(std::size_t(table.column(name)));
   }
   out.push_back(table.requireColumn("agents"));
@@ -55,17 +55,30 @@ CsvTable mergeResultTables(const std::vector<CsvTable>& tables) {
   if (tables.empty()) throw InputError("merge: no input files");
   CsvTable out;
   out.header = tables.front().header;
-  const std::vector<std::size_t> key = instanceKeyColumns(tables.front());
+  // Files of older versions (without the representation columns) join newer ones: their grid
+  // rows get the representation columns of a grid at their resolution.
+  const bool upgrade = std::any_of(tables.begin(), tables.end(),
+                                   [](const CsvTable& t) { return t.header == resultColumns(); });
+  if (upgrade && isResultsHeader(out.header)) out.header = resultColumns();
+  CsvTable keyed;
+  keyed.file = tables.front().file;
+  keyed.header = out.header;
+  const std::vector<std::size_t> key = instanceKeyColumns(keyed);
   std::set<std::vector<std::string>> seen;
   for (const CsvTable& t : tables) {
-    if (t.header != out.header) {
+    const bool pad = t.header == gridResultColumns() && out.header == resultColumns();
+    if (t.header != out.header && !pad) {
       throw InputError(t.file + ": header differs from " + tables.front().file + "'s");
     }
     checkResultTable(t);
-    for (const auto& row : t.rows) {
+    for (const auto& given : t.rows) {
+      std::vector<std::string> row = given;
+      if (pad) {
+        for (std::string& f : gridRepresentationFields(row[1])) row.push_back(std::move(f));
+      }
       std::vector<std::string> k;
       for (const std::size_t c : key) k.push_back(row[c]);
-      if (seen.insert(std::move(k)).second) out.rows.push_back(row);
+      if (seen.insert(std::move(k)).second) out.rows.push_back(std::move(row));
     }
   }
   std::stable_sort(out.rows.begin(), out.rows.end(),

@@ -10,13 +10,17 @@ namespace mrmp {
 
 std::string seriesKey(const std::string& map_name, int resolution, int scenario,
                       const std::string& algorithm, const std::string& params_text,
-                      std::uint64_t seed) {
-  return map_name + "|" + std::to_string(resolution) + "|" + std::to_string(scenario) + "|" +
-         algorithm + "|" + params_text + "|" + std::to_string(seed);
+                      std::uint64_t seed, const std::string& roadmap,
+                      const std::string& roadmap_params) {
+  std::string key = map_name + "|" + std::to_string(resolution) + "|" + std::to_string(scenario) +
+                    "|" + algorithm + "|" + params_text + "|" + std::to_string(seed);
+  if (!roadmap.empty() && roadmap != "grid") key += "|" + roadmap + "|" + roadmap_params;
+  return key;
 }
 
 std::string Series::key() const {
-  return seriesKey(map_name, resolution, scenario, solver, params_text, seed);
+  return seriesKey(map_name, resolution, scenario, solver, params_text, seed, roadmap.kindName(),
+                   roadmap.paramsText());
 }
 
 std::string formatParams(const ParamList& params) {
@@ -45,8 +49,33 @@ std::vector<Series> planSeries(const SweepConfig& config) {
             if (spec.takes_seed) given.emplace_back("seed", std::to_string(seed));
             s.params = spec.name == kAutoSolver ? given : makeSolver(spec.name, given)->params();
             s.params_text = formatParams(s.params);
+            s.roadmap.resolution = r;
             out.push_back(std::move(s));
           }
+        }
+      }
+    }
+  }
+  for (std::size_t p = 0; p < config.problems.size(); ++p) {
+    const ProblemEntry& problem = config.problems[p];
+    for (const RoadmapVariant& roadmap : config.roadmaps) {
+      for (const SolverSpec& spec : config.solvers) {
+        for (const std::uint64_t seed : config.seeds) {
+          Series s;
+          s.map_name = problem.name;
+          s.map_file = problem.file;
+          s.resolution = roadmap.kind == RoadmapKind::Lattice ? roadmap.resolution : 1;
+          s.scenario = problem.id;
+          s.scenario_file = problem.file;
+          s.solver = spec.name;
+          s.seed = seed;
+          ParamList given = spec.params;
+          if (spec.takes_seed) given.emplace_back("seed", std::to_string(seed));
+          s.params = spec.name == kAutoSolver ? given : makeSolver(spec.name, given)->params();
+          s.params_text = formatParams(s.params);
+          s.problem = int(p);
+          s.roadmap = roadmap;
+          out.push_back(std::move(s));
         }
       }
     }

@@ -2,9 +2,10 @@
 /// \file
 /// The series of a sweep and which agent counts each runs next.
 ///
-/// A series is one (map, resolution, scenario, solver with its parameters, seed); it runs the
-/// sweep's agent counts. Under the study's protocol (until_failure) a count is scheduled only
-/// after the previous one solved; explicit lists run every count independently.
+/// A series is one (map, resolution, scenario, solver with its parameters, seed), or one
+/// (problem, representation, solver with its parameters, seed); it runs the sweep's agent counts.
+/// Under the study's protocol (until_failure) a count is scheduled only after the previous one
+/// solved; explicit lists run every count independently.
 
 #include <cstdint>
 #include <map>
@@ -27,21 +28,30 @@ struct Series {
   ParamList params;           ///< every parameter in effect (defaults included, seed set)
   std::string params_text;    ///< `params` as "k=v;k=v" (the results' params column)
   std::uint64_t seed = 1;     ///< the sweep seed (recorded for every solver)
+  /// Robot problems: the index in SweepConfig::problems (map_name is its name, scenario its id,
+  /// map_file and scenario_file its file); -1 for a MovingAI map.
+  int problem = -1;
+  /// Robot problems: the representation (its kind, parameters); maps: grid at `resolution`.
+  RoadmapVariant roadmap{RoadmapKind::Grid};
 
-  /// The identity of the series in results files: map|resolution|scenario|solver|params|seed.
+  /// The identity of the series in results files: map|resolution|scenario|solver|params|seed,
+  /// then |roadmap|roadmap_params for representations other than grid.
   std::string key() const;
 };
 
-/// The series key of an instance row (same format as Series::key).
+/// The series key of an instance row (same format as Series::key); `roadmap` empty or "grid"
+/// adds nothing (rows of grid sweeps, old results files).
 std::string seriesKey(const std::string& map_name, int resolution, int scenario,
                       const std::string& algorithm, const std::string& params_text,
-                      std::uint64_t seed);
+                      std::uint64_t seed, const std::string& roadmap = {},
+                      const std::string& roadmap_params = {});
 
 /// `params` as "k=v;k=v".
 std::string formatParams(const ParamList& params);
 
-/// Every series of `config`, sorted by map name, resolution, scenario id, solver (in file
-/// order) and seed. Solver parameters are completed with the solver's defaults.
+/// Every series of `config`: the maps' sorted by map name, resolution, scenario id, solver (in
+/// file order) and seed; then the problems' by problem (name, id), representation (in file
+/// order), solver and seed. Solver parameters are completed with the solver's defaults.
 std::vector<Series> planSeries(const SweepConfig& config);
 
 /// A 1-based slice I of N.

@@ -15,132 +15,14 @@
 #include "mrmp/analysis/advice.hpp"
 #include "mrmp/envs/movingai.hpp"
 #include "mrmp/error.hpp"
+#include "mrmp/experiments/sweep_reader.hpp"
 #include "mrmp/solvers/solver_registry.hpp"
 
 namespace mrmp {
 namespace {
 
 namespace fs = std::filesystem;
-
-/// Turns YAML nodes into checked values; every error names the file, line and key.
-class Reader {
- public:
-  Reader(std::string source, fs::path base_dir, const VariableLookup& variables,
-         std::set<std::string>& used)
-      : source_(std::move(source)), base_(std::move(base_dir)), vars_(variables), used_(used) {}
-
-  [[noreturn]] void fail(const YAML::Node& node, const std::string& key,
-                         const std::string& message) const {
-    const int line = node.Mark().line >= 0 ? node.Mark().line + 1 : 0;
-    throw ParseError(source_, line, key + ": " + message);
-  }
-
-  std::string text(const YAML::Node& node, const std::string& key) const {
-    if (!node.IsScalar()) fail(node, key, "expected a string");
-    return node.Scalar();
-  }
-
-  long long integer(const YAML::Node& node, const std::string& key, long long lo,
-                    long long hi) const {
-    const std::string s = text(node, key);
-    long long v = 0;
-    std::size_t used = 0;
-    try {
-      v = std::stoll(s, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != s.size()) fail(node, key, "expected an integer, got '" + s + "'");
-    if (v < lo || v > hi) {
-      fail(node, key,
-           "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + s);
-    }
-    return v;
-  }
-
-  double number(const YAML::Node& node, const std::string& key) const {
-    const std::string s = text(node, key);
-    double v = 0.0;
-    std::size_t used = 0;
-    try {
-      v = std::stod(s, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != s.size() || !std::isfinite(v)) {
-      fail(node, key, "expected a number, got '" + s + "'");
-    }
-    return v;
-  }
-
-  std::vector<YAML::Node> list(const YAML::Node& node, const std::string& key) const {
-    if (!node.IsSequence() || node.size() == 0) fail(node, key, "expected a non-empty list");
-    return std::vector<YAML::Node>(node.begin(), node.end());
-  }
-
-  /// The (key, value) pairs of a map node, checked against `allowed`.
-  std::vector<std::pair<std::string, YAML::Node>> entries(
-      const YAML::Node& node, const std::string& key,
-      const std::vector<std::string>& allowed) const {
-    if (!node.IsMap()) fail(node, key, "expected a map");
-    std::vector<std::pair<std::string, YAML::Node>> out;
-    for (const auto& kv : node) {
-      const std::string name = text(kv.first, key);
-      const std::string full = key.empty() ? name : key + "." + name;
-      if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
-        std::string known;
-        for (const auto& a : allowed) known += (known.empty() ? "" : ", ") + a;
-        fail(kv.first, full, "unknown key (known: " + known + ")");
-      }
-      for (const auto& seen : out) {
-        if (seen.first == name) fail(kv.first, full, "given twice");
-      }
-      out.emplace_back(name, kv.second);
-    }
-    return out;
-  }
-
-  /// A path with ${NAME} / ${NAME:-default} expanded, resolved against the sweep file's folder.
-  fs::path path(const YAML::Node& node, const std::string& key) const {
-    const std::string raw = text(node, key);
-    std::string out;
-    for (std::size_t i = 0; i < raw.size(); ++i) {
-      if (raw.compare(i, 2, "${") != 0) {
-        out += raw[i];
-        continue;
-      }
-      const std::size_t close = raw.find('}', i);
-      if (close == std::string::npos) fail(node, key, "unterminated '${' in '" + raw + "'");
-      const std::string body = raw.substr(i + 2, close - i - 2);
-      const std::size_t dash = body.find(":-");
-      const std::string name = body.substr(0, dash);
-      const bool ok = !name.empty() && !std::isdigit(static_cast<unsigned char>(name[0])) &&
-                      std::all_of(name.begin(), name.end(), [](char c) {
-                        return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
-                      });
-      if (!ok) fail(node, key, "bad variable name '${" + body + "}'");
-      used_.insert(name);
-      const std::optional<std::string> value = vars_(name);
-      if (value && !value->empty()) {
-        out += *value;
-      } else if (dash != std::string::npos) {
-        out += body.substr(dash + 2);
-      } else {
-        fail(node, key, "variable ${" + name + "} is not defined");
-      }
-      i = close;
-    }
-    if (out.empty()) fail(node, key, "empty path");
-    const fs::path p(out);
-    return (p.is_absolute() ? p : base_ / p).lexically_normal();
-  }
-
- private:
-  std::string source_;
-  fs::path base_;
-  const VariableLookup& vars_;
-  std::set<std::string>& used_;
-};
+using Reader = detail::SweepReader;
 
 /// Why `name` cannot name a sweep's output folder (out/<name>), or empty when it can: letters,
 /// digits, '-', '_' and '.', not starting with '.' or '-', at most 100 characters. No '/', so no
@@ -333,15 +215,26 @@ SweepConfig parseSweepConfig(const std::string& yaml, const std::string& source,
   c.name = fs::path(source).stem().string();
   const Reader r(source, fs::absolute(base_dir), variables, c.variables);
   if (!root.IsMap()) r.fail(root, "(top level)", "expected a map of keys");
-  const std::vector<std::string> required = {"maps",    "scenarios", "resolutions",
-                                             "solvers", "agents",    "time_limit"};
-  const auto top = r.entries(root, "",
-                             {"name", "maps", "scenarios", "resolutions", "solvers", "agents",
-                              "time_limit", "memory_limit_mb", "seeds", "edge_check", "footprint"});
+  const auto top =
+      r.entries(root, "",
+                {"name", "maps", "scenarios", "resolutions", "problems", "roadmaps", "solvers",
+                 "agents", "time_limit", "memory_limit_mb", "seeds", "edge_check", "footprint"});
+  const auto present = [&](const std::string& key) {
+    return std::any_of(top.begin(), top.end(), [&](const auto& kv) { return kv.first == key; });
+  };
+  if (!present("maps") && !present("problems")) r.fail(root, "maps", "required (or problems)");
+  std::vector<std::string> required = {"solvers", "agents", "time_limit"};
+  if (present("maps")) required.insert(required.begin(), "scenarios");
   for (const auto& need : required) {
-    const bool present =
-        std::any_of(top.begin(), top.end(), [&](const auto& kv) { return kv.first == need; });
-    if (!present) r.fail(root, need, "required");
+    if (!present(need)) r.fail(root, need, "required");
+  }
+  if (present("resolutions") && present("roadmaps")) {
+    for (const auto& item : r.list(root["roadmaps"], "roadmaps")) {
+      if (item.IsMap() && item["kind"] && item["kind"].IsScalar() &&
+          item["kind"].Scalar() == "grid") {
+        r.fail(item, "roadmaps", "give grid resolutions in resolutions: or roadmaps:, not both");
+      }
+    }
   }
   for (const auto& [k, v] : top) {
     if (k == "name") {
@@ -358,6 +251,10 @@ SweepConfig parseSweepConfig(const std::string& yaml, const std::string& source,
       if (std::adjacent_find(c.resolutions.begin(), c.resolutions.end()) != c.resolutions.end()) {
         r.fail(v, k, "duplicate resolution");
       }
+    } else if (k == "problems") {
+      detail::readProblems(r, v, c);
+    } else if (k == "roadmaps") {
+      detail::readRoadmaps(r, v, c);
     } else if (k == "solvers") {
       readSolvers(r, v, c);
     } else if (k == "agents") {
@@ -386,6 +283,15 @@ SweepConfig parseSweepConfig(const std::string& yaml, const std::string& source,
       const double milli = c.footprint * 1000.0;
       if (c.footprint <= 0 || c.footprint > 1 || std::abs(milli - std::round(milli)) > 1e-6) {
         r.fail(v, k, "must be in (0, 1] cells, a multiple of 0.001");
+      }
+    }
+  }
+  detail::checkProblemRoadmaps(r, root, c);
+  for (const ProblemEntry& p : c.problems) {
+    for (const std::string& map : c.maps) {
+      if (fs::path(map).stem().string() == p.name) {
+        r.fail(root["problems"], "problems",
+               "a problem and a map are both named '" + p.name + "' (results name them alike)");
       }
     }
   }

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "mrmp/envs/problem_generator.hpp"
+#include "mrmp/envs/problem_spec.hpp"
 #include "mrmp/geometric_model.hpp"
 #include "mrmp/params.hpp"
 
@@ -46,19 +48,58 @@ struct AgentSchedule {
   std::vector<int> counts;  ///< the explicit counts (!until_failure), in file order
 };
 
+/// One value of the representation axis (`roadmaps:`): a roadmap kind and its parameters. A
+/// problem's roadmap part (kind, vertices, k, seed, spacing) is replaced by it; its robots,
+/// workspace, edge check, speeds, max_edge_length and lattice origin are kept.
+struct RoadmapVariant {
+  RoadmapKind kind = RoadmapKind::Prm;  ///< prm, prm_star or lattice (grid goes to resolutions)
+  int resolution = 1;            ///< lattice: points per unit length (spacing 1 / resolution)
+  std::uint64_t vertices = 200;  ///< prm, prm_star: vertices per robot type
+  unsigned k = 10;               ///< prm: nearest neighbours
+  std::uint64_t seed = 1;        ///< prm, prm_star: the sampler's seed
+  int line = 0;                  ///< line of the value in the sweep file
+
+  /// The results' roadmap column: grid, prm, prm_star or lattice.
+  std::string kindName() const;
+  /// The results' roadmap_params column: "resolution=R" (grid, lattice), "vertices=V;k=K;seed=S"
+  /// (prm) or "vertices=V;seed=S" (prm_star).
+  std::string paramsText() const;
+  /// The roadmap spec of `base` (a problem file's) with this variant's kind and values.
+  RoadmapSpec apply(const RoadmapSpec& base) const;
+};
+
+/// The results' roadmap column of `kind`: grid, prm, prm_star or lattice.
+std::string roadmapKindName(RoadmapKind kind);
+
+/// A problem of the sweep: a problem file (or one generated from a generator block), whose first
+/// k robots are the agents of an instance with k agents.
+struct ProblemEntry {
+  std::string name;             ///< the results' map_name: the file's stem, or `<generator name>`
+  std::string file;             ///< the problem file (generated problems: written at run time)
+  int id = 1;                   ///< the results' scenario column: 1, or the generator's seed
+  int robots = 0;               ///< robots in the problem
+  bool rotation = false;        ///< SE(2) configurations (lattices need R2 problems)
+  bool mesh_workspace = false;  ///< meshes within bounds (else a MovingAI map)
+  /// Generated problems: the generator's parameters (their seed set); the runner writes the
+  /// problem to DIR/problems/<name>-<id>.yaml and reads it back.
+  std::optional<ProblemGenParams> generator;
+};
+
 /// A parsed and checked sweep file. Every path is absolute or relative to the working directory.
 struct SweepConfig {
-  std::string source;                   ///< the sweep file
-  std::string name;                     ///< `name:`, default the file's stem
-  std::vector<std::string> maps;        ///< .map files, sorted by map name (file stem)
-  std::string scenario_dir;             ///< folder of <map>-random-<id>.scen
-  std::vector<int> scenario_ids;        ///< scenario ids, ascending
-  std::vector<int> resolutions;         ///< ascending
-  std::vector<SolverSpec> solvers;      ///< in file order
-  AgentSchedule agents;                 ///< agent counts of every series
-  double time_limit_s = 0.0;            ///< per instance
-  std::size_t memory_limit_mb = 4096;   ///< per instance (address space of its process)
-  std::vector<std::uint64_t> seeds{1};  ///< one series per seed
+  std::string source;                    ///< the sweep file
+  std::string name;                      ///< `name:`, default the file's stem
+  std::vector<std::string> maps;         ///< .map files, sorted by map name (file stem)
+  std::string scenario_dir;              ///< folder of <map>-random-<id>.scen
+  std::vector<int> scenario_ids;         ///< scenario ids, ascending
+  std::vector<int> resolutions;          ///< grid resolutions of the maps, ascending
+  std::vector<ProblemEntry> problems;    ///< problems, sorted by name and id
+  std::vector<RoadmapVariant> roadmaps;  ///< representations of the problems, in file order
+  std::vector<SolverSpec> solvers;       ///< in file order
+  AgentSchedule agents;                  ///< agent counts of every series
+  double time_limit_s = 0.0;             ///< per instance
+  std::size_t memory_limit_mb = 4096;    ///< per instance (address space of its process)
+  std::vector<std::uint64_t> seeds{1};   ///< one series per seed
   EdgeCheck edge_check = EdgeCheck::Midpoint;
   double footprint = 0.5;           ///< side of the square robot, in cells
   std::set<std::string> variables;  ///< the ${NAME} variables the file uses

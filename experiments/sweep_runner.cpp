@@ -12,8 +12,11 @@
 #include <map>
 #include <memory>
 #include <new>
+#include <numeric>
 
 #include "mrmp/envs/movingai.hpp"
+#include "mrmp/envs/problem_file.hpp"
+#include "mrmp/envs/problem_generator.hpp"
 #include "mrmp/error.hpp"
 #include "mrmp/experiments/advice_data.hpp"
 #include "mrmp/experiments/child_process.hpp"
@@ -53,10 +56,29 @@ struct CacheEntry {
   std::size_t bytes = 0;
 };
 
-std::string describe(const Series& s, int agents) {
+/// The shared setting and conflict tables of a (problem, representation), or why it failed.
+struct SharedEntry {
+  SharedProblem shared;
+  std::string error;  ///< non-empty: every instance is an `error` row with this message
+};
+
+/// A problem's spec, or why it could not be read or generated.
+struct SpecEntry {
+  ProblemSpec spec;
+  std::string error;
+};
+
+/// "map r=R scenario S" or "problem roadmap(params)": where a series runs.
+std::string where(const Series& s) {
+  if (s.problem >= 0)
+    return s.map_name + " " + s.roadmap.kindName() + "(" + s.roadmap.paramsText() + ")";
   return s.map_name + " r=" + std::to_string(s.resolution) + " scenario " +
-         std::to_string(s.scenario) + " " + s.solver + " (" + s.params_text + ") " +
-         std::to_string(agents) + " agents";
+         std::to_string(s.scenario);
+}
+
+std::string describe(const Series& s, int agents) {
+  return where(s) + " " + s.solver + " (" + s.params_text + ") " + std::to_string(agents) +
+         " agents";
 }
 
 /// Writes DIR/maps.csv: the map files of this sweep and of earlier runs into the same folder.
@@ -79,6 +101,25 @@ void writeMapList(const SweepConfig& config, const fs::path& dir) {
   }
   for (auto& [name, row] : rows) table.rows.push_back(row);
   writeCsv(table, path);
+}
+
+/// Runs `body` in a child under the address-space `limit`: its outcome as text, out_of_memory
+/// for std::bad_alloc.
+template <class Body>
+std::string runInChild(const InstanceTask& task, std::size_t limit, const Body& body) {
+  const auto t0 = Clock::now();
+  InstanceOutcome out;
+  AddressSpaceLimit memory(limit);
+  try {
+    out = body();
+  } catch (const std::bad_alloc&) {
+    memory.release();
+    out = InstanceOutcome{instanceRow(task, row_status::kOutOfMemory),
+                          "out of memory (limit " + std::to_string(limit >> 20) + " MB)"};
+    out.row.time_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  }
+  memory.release();
+  return encodeOutcome(out);
 }
 
 class SweepRun {
@@ -107,6 +148,7 @@ class SweepRun {
         break;
       }
       schedule();
+      if (stopRequested()) continue;
       if (running_.empty()) break;
       report();
       waitForChildren();
@@ -145,13 +187,102 @@ class SweepRun {
   }
 
   static std::string settingKey(const Series& s) {
+    if (s.problem >= 0) {
+      return "problem|" + std::to_string(s.problem) + "|" + s.roadmap.kindName() + "|" +
+             s.roadmap.paramsText();
+    }
     return s.map_file + "|" + std::to_string(s.resolution);
+  }
+
+  /// The spec of problem `index`: its file read, or generated into DIR/problems first.
+  const SpecEntry& problemSpec(int index) {
+    auto& entry = specs_[index];
+    if (entry) return *entry;
+    entry = std::make_unique<SpecEntry>();
+    const ProblemEntry& p = config_.problems[std::size_t(index)];
+    try {
+      std::string file = p.file;
+      if (p.generator) {
+        ProblemGenParams g = *p.generator;
+        // Lattices need every start and goal on a lattice point of every resolution swept.
+        int common = 0;
+        for (const RoadmapVariant& v : config_.roadmaps) {
+          if (v.kind == RoadmapKind::Lattice) common = std::gcd(common, v.resolution);
+        }
+        if (common > 0) {
+          g.roadmap = "lattice";
+          g.spacing = 1.0 / double(common);
+        }
+        const fs::path dir = fs::path(options_.out_dir) / "problems";
+        fs::create_directories(dir);
+        file = (dir / (g.name + ".yaml")).string();
+        saveGeneratedProblem(generateProblem(g, file), file);
+      }
+      entry->spec = parseProblemFile(file);
+    } catch (const InputError& e) {
+      entry->error = e.what();
+    }
+    return *entry;
+  }
+
+  /// Builds the shared setting and tables of a problem series (once per problem and
+  /// representation); false when stopped meanwhile.
+  bool loadProblem(SeriesState& st) {
+    const Series& s = *st.series;
+    auto& shared = shared_[settingKey(s)];
+    if (!shared) {
+      auto entry = std::make_shared<SharedEntry>();
+      const SpecEntry& base = problemSpec(s.problem);
+      entry->error = base.error;
+      if (entry->error.empty()) {
+        ProblemSpec spec = base.spec;
+        spec.roadmap = s.roadmap.apply(base.spec.roadmap);
+        Termination termination;
+        termination.setStopFlag(options_.stop);
+        try {
+          entry->shared = buildSharedProblem(spec, &termination);
+          ++progress_.conflict_tables;
+        } catch (const Interrupted&) {
+          shared_.erase(settingKey(s));
+          return false;
+        } catch (const InputError& e) {
+          entry->error = e.what();
+        }
+      }
+      shared = std::move(entry);
+    }
+    auto& cache = caches_[cacheKey(s)];
+    if (!cache) cache = std::make_unique<CacheEntry>();
+    st.available = config_.problems[std::size_t(s.problem)].robots;
+    st.loaded = true;
+    return true;
+  }
+
+  /// Records an `error` row for `agents` agents of series `i` without running it.
+  void recordError(std::size_t i, int agents, const std::string& message) {
+    SeriesState& st = states_[i];
+    InstanceTask task;
+    task.series = st.series;
+    task.agents = agents;
+    task.time_limit_s = config_.time_limit_s;
+    task.edge_check = problemSpec(st.series->problem).spec.edge_check;
+    InstanceOutcome out{instanceRow(task, row_status::kError), message};
+    out.row.git_revision = options_.provenance.git_revision;
+    out.row.host = options_.provenance.host;
+    out.row.timestamp = utcTimestamp();
+    file_->append(out.row);
+    st.outcomes[agents] = false;
+    ++progress_.done;
+    ++progress_.failed;
+    if (options_.on_note) options_.on_note(describe(*st.series, agents) + ": error: " + message);
   }
   static std::string cacheKey(const Series& s) { return settingKey(s) + "|" + s.scenario_file; }
 
-  /// Loads the scenario and roadmap of a series (shared with the other series using them).
-  void load(SeriesState& st) {
+  /// Loads the scenario and roadmap of a series (shared with the other series using them);
+  /// false when stopped meanwhile.
+  bool load(SeriesState& st) {
     const Series& s = *st.series;
+    if (s.problem >= 0) return loadProblem(st);
     auto& scenario = scenarios_[s.scenario_file];
     if (!scenario) {
       scenario = std::make_shared<const Scenario>(loadMovingAiScenario(s.scenario_file));
@@ -169,6 +300,7 @@ class SweepRun {
     if (!cache) cache = std::make_unique<CacheEntry>();
     st.available = int(scenario->entries.size());
     st.loaded = true;
+    return true;
   }
 
   /// The advice for `agents` agents of an auto series: the map's topology is measured once per
@@ -193,7 +325,10 @@ class SweepRun {
 
   /// Drops what only finished series used.
   void release(const Series& s) {
-    if (--users_[settingKey(s)] == 0) settings_.erase(settingKey(s));
+    if (--users_[settingKey(s)] == 0) {
+      settings_.erase(settingKey(s));
+      shared_.erase(settingKey(s));
+    }
     if (--users_[s.scenario_file] == 0) scenarios_.erase(s.scenario_file);
     if (--users_[cacheKey(s)] == 0) {
       const auto it = caches_.find(cacheKey(s));
@@ -217,8 +352,15 @@ class SweepRun {
         finish(st, i);
         continue;
       }
-      if (!st.loaded) load(st);
-      const auto counts = runnableCounts(config_.agents, st.outcomes, st.running, st.available);
+      if (!st.loaded && !load(st)) return;
+      auto counts = runnableCounts(config_.agents, st.outcomes, st.running, st.available);
+      if (st.series->problem >= 0) {
+        const std::string& error = shared_.at(settingKey(*st.series))->error;
+        while (!error.empty() && !counts.empty()) {
+          for (const int k : counts) recordError(i, k, error);
+          counts = runnableCounts(config_.agents, st.outcomes, st.running, st.available);
+        }
+      }
       if (counts.empty() && st.running.empty()) {
         finish(st, i);
         continue;
@@ -246,14 +388,15 @@ class SweepRun {
     const Series& s = *st.series;
     std::string counts;
     for (const int k : beyond) counts += (counts.empty() ? "" : ", ") + std::to_string(k);
-    options_.on_note(s.map_name + " r=" + std::to_string(s.resolution) + " scenario " +
-                     std::to_string(s.scenario) + " " + s.solver + " (" + s.params_text +
-                     "): not run with " + counts + " agents: " + s.scenario_file + " has only " +
-                     std::to_string(st.available));
+    const std::string source = s.problem >= 0 ? s.map_name : s.scenario_file;
+    options_.on_note(where(s) + " " + s.solver + " (" + s.params_text + "): not run with " +
+                     counts + " agents: " + source + " has only " + std::to_string(st.available) +
+                     (s.problem >= 0 ? " robots" : ""));
   }
 
   /// Computes the goals' distance tables in the parent, so every child inherits them.
   void precomputeDistances(const Series& s, int agents) {
+    if (s.problem >= 0) return;  // children compute their own tables
     const ProblemSetting& setting = *settings_.at(settingKey(s));
     CacheEntry& entry = *caches_.at(cacheKey(s));
     const Scenario& scenario = *scenarios_.at(s.scenario_file);
@@ -284,26 +427,28 @@ class SweepRun {
     r.task.agents = agents;
     r.task.time_limit_s = config_.time_limit_s;
     r.task.edge_check = config_.edge_check;
+    const std::size_t limit = config_.memory_limit_mb * (std::size_t(1) << 20);
+    if (s.problem >= 0) {
+      const std::shared_ptr<const SharedEntry> shared = shared_.at(settingKey(s));
+      r.task.edge_check = shared->shared.setting->spec.edge_check;
+      DistanceCache* cache = &caches_.at(cacheKey(s))->cache;
+      const InstanceTask task = r.task;
+      r.child = std::make_unique<ChildProcess>([task, shared, cache, limit]() {
+        return runInChild(task, limit,
+                          [&]() { return runProblemInstance(task, shared->shared, cache); });
+      });
+      st.running.insert(agents);
+      running_.push_back(std::move(r));
+      return;
+    }
     const auto setting = settings_.at(settingKey(s));
     if (s.solver == kAutoSolver) r.task.chosen = solverChoiceName(advise(s, *setting, agents));
     const Scenario* scenario = scenarios_.at(s.scenario_file).get();
     DistanceCache* cache = &caches_.at(cacheKey(s))->cache;
     const InstanceTask task = r.task;
-    const std::size_t limit = config_.memory_limit_mb * (std::size_t(1) << 20);
     r.child = std::make_unique<ChildProcess>([task, setting, scenario, cache, limit]() {
-      const auto t0 = Clock::now();
-      InstanceOutcome out;
-      AddressSpaceLimit memory(limit);
-      try {
-        out = runInstance(task, setting, *scenario, cache);
-      } catch (const std::bad_alloc&) {
-        memory.release();
-        out = InstanceOutcome{instanceRow(task, row_status::kOutOfMemory),
-                              "out of memory (limit " + std::to_string(limit >> 20) + " MB)"};
-        out.row.time_s = std::chrono::duration<double>(Clock::now() - t0).count();
-      }
-      memory.release();
-      return encodeOutcome(out);
+      return runInChild(task, limit,
+                        [&]() { return runInstance(task, setting, *scenario, cache); });
     });
     st.running.insert(agents);
     running_.push_back(std::move(r));
@@ -395,6 +540,8 @@ class SweepRun {
   std::map<std::string, std::unique_ptr<AdviceModel>> models_;
   std::map<std::string, std::shared_ptr<const Scenario>> scenarios_;
   std::map<std::string, std::unique_ptr<CacheEntry>> caches_;
+  std::map<int, std::unique_ptr<SpecEntry>> specs_;
+  std::map<std::string, std::shared_ptr<const SharedEntry>> shared_;
   std::size_t cache_bytes_ = 0;
   SweepProgress progress_;
   bool interrupted_ = false;

@@ -23,6 +23,9 @@ struct SweepProgress {
   /// Series that stopped short of their agent counts because the scenario has fewer agents
   /// (each also reported through on_note).
   std::size_t capped = 0;
+  /// Conflict tables of robot problems built by this run: one per (problem, representation)
+  /// with series to run, shared by all their instances.
+  std::size_t conflict_tables = 0;
   std::size_t running = 0;  ///< instances running now
   std::size_t planned = 0;  ///< done + running + the instances known to be scheduled next
   double elapsed_s = 0.0;   ///< since the sweep started
@@ -60,14 +63,18 @@ struct SweepOutcome {
 /// The parent builds the ProblemSetting of a (map, resolution) once, keeps it while series on it
 /// remain, and computes the distance tables of the agents' goals before forking (within a
 /// budget of a quarter of the memory limit), so children share roadmap and heuristics through
-/// copy-on-write. Each instance runs in a child with RLIMIT_AS = memory_limit_mb and the time
-/// limit as its Termination; a child still running at 2 x time_limit + 5 s is killed (SIGKILL).
-/// Rows record crash (a signal), killed (overran), out_of_memory (std::bad_alloc, or a SIGKILL
-/// we did not send: the kernel's OOM killer) and error (the instance cannot be built); the sweep
-/// goes on. Instances already in results.csv are skipped, and until-first-failure series resume
-/// after their last solved count. On the stop flag, running children are killed and their
-/// instances left unrecorded, so a rerun runs them. Throws InputError for unreadable maps or
-/// scenarios and an unwritable output folder.
+/// copy-on-write. For robot problems it builds, once per (problem, representation), the
+/// setting with every robot of the problem and the conflict tables of its robot types
+/// (buildSharedProblem), shared likewise by every instance, agent count, solver and seed of it;
+/// a problem or representation that cannot be built gives `error` rows naming why. Generated
+/// problems are written to DIR/problems/<name>-<seed>.yaml first. Each instance runs in a child
+/// with RLIMIT_AS = memory_limit_mb and the time limit as its Termination; a child still running at
+/// 2 x time_limit + 5 s is killed (SIGKILL). Rows record crash (a signal), killed (overran),
+/// out_of_memory (std::bad_alloc, or a SIGKILL we did not send: the kernel's OOM killer) and error
+/// (the instance cannot be built); the sweep goes on. Instances already in results.csv are skipped,
+/// and until-first-failure series resume after their last solved count. On the stop flag, running
+/// children are killed and their instances left unrecorded, so a rerun runs them. Throws InputError
+/// for unreadable maps or scenarios and an unwritable output folder.
 SweepOutcome runSweep(const SweepConfig& config, const SweepOptions& options);
 
 }  // namespace mrmp

@@ -19,3 +19,6 @@ mrmp_add_test(cli_topology_test SOURCES topology_test.cpp LIBS nlohmann_json::nl
 add_dependencies(cli_topology_test mrmp_cli)
 mrmp_add_test(cli_recommend_test SOURCES recommend_test.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(cli_recommend_test mrmp_cli)
+mrmp_add_test(cli_experiment_problems_test SOURCES experiment_problems_test.cpp
+              LIBS mrmp::experiments mrmp::envs)
+add_dependencies(cli_experiment_problems_test mrmp_cli)

@@ -24,3 +24,5 @@ mrmp_add_test(experiments_report_ompl_log_test SOURCES report_ompl_log_test.cpp
 add_dependencies(experiments_report_ompl_log_test mrmp_cli)
 mrmp_add_test(experiments_report_table2_test SOURCES report_table2_test.cpp
               LIBS mrmp::experiments mrmp::envs)
+mrmp_add_test(experiments_sweep_problems_test SOURCES sweep_problems_test.cpp
+              LIBS mrmp::experiments mrmp::envs)

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "experiment_fixture.hpp"
+#include "mrmp/error.hpp"
 #include "mrmp/experiments/child_process.hpp"
 #include "mrmp/experiments/csv_table.hpp"
 #include "mrmp/experiments/report.hpp"
@@ -20,7 +21,6 @@
 #include "mrmp/experiments/results_file.hpp"
 #include "mrmp/experiments/results_merge.hpp"
 #include "mrmp/experiments/svg_plot.hpp"
-#include "mrmp/error.hpp"
 
 namespace mrmp {
 namespace {
@@ -34,8 +34,11 @@ const char* const kStudyRow = "empty-8-8,1,1,CBS,4,0.01,10,1,1\n";
 /// Our format: a header and one good row, with field `column` of the row set to `value`.
 std::string ourRow(const std::string& column, const std::string& value) {
   const std::vector<std::string> fields = {
-      "empty-8-8", "1",  "1",   "cbs",  "4",  "0.5",  "10", "1", "1",  "solved",   "10",  "6", "4",
-      "40",        "90", "0.1", "0.01", "20", "true", "",   "1", "30", "midpoint", "abc", "h", "t"};
+      "empty-8-8", "1",        "1",      "cbs", "4",    "0.5", "10",
+      "1",         "1",        "solved", "10",  "6",    "4",   "40",
+      "90",        "0.1",      "0.01",   "20",  "true", "",    "1",
+      "30",        "midpoint", "abc",    "h",   "t",    "prm", "vertices=20;k=5;seed=1",
+      "20",        "60",       "0.01",   "0.02"};
   std::vector<std::string> row = fields;
   for (std::size_t i = 0; i < resultColumns().size(); ++i) {
     if (resultColumns()[i] == column) row[i] = value;
@@ -107,6 +110,11 @@ TEST(HostileResults, OurFormatRowsWithBadFieldsNameFileLineAndColumn) {
       {"valid", "maybe", "column valid: expected true, false or nothing"},
       {"seed", "-1", "column seed: must not be negative"},
       {"edge_check", "exact", "column edge_check: expected midpoint or swept"},
+      {"roadmap", "octree", "column roadmap: expected grid, prm, prm_star or lattice"},
+      {"roadmap_vertices", "-20", "column roadmap_vertices: must not be negative"},
+      {"roadmap_edges", "many", "column roadmap_edges: expected a whole number"},
+      {"roadmap_s", "nan", "column roadmap_s: must be a finite number >= 0"},
+      {"conflict_table_s", "-1", "column conflict_table_s: must be a finite number >= 0"},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c[0] + "=" + c[1]);

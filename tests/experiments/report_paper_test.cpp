@@ -39,7 +39,7 @@ std::string ours(const std::vector<std::vector<std::string>>& rows) {
     csv += r[0] + "," + r[1] + "," + r[2] + "," + r[3] + "," + r[4] + ",0.25," + r[6] + ",3,5," +
            r[5] + ",,,0,0,0,0,0,12.5," + r[7] + "," + r[8] +
            ",7,30,midpoint,abc123,node-1,2024-05-01T12:0" + std::to_string(minute++ % 10) +
-           ":00Z\n";
+           ":00Z,grid,resolution=" + r[1] + ",,,,\n";
   }
   return csv;
 }

@@ -82,9 +82,10 @@ TEST(Report, OurFormatCountsOnlyValidSolvedRowsAndFindsVertices) {
   testing::writeMap(dir.path(), "open-5-4", p, 1, 2);
   testing::spit(dir / "maps.csv",
                 "map_name,map_file,footprint\nopen-5-4," + (dir / "open-5-4.map") + ",0.5\n");
+  // The columns of the version before the representation columns: such files still load.
   std::string csv;
-  for (std::size_t i = 0; i < resultColumns().size(); ++i) {
-    csv += (i ? "," : "") + resultColumns()[i];
+  for (std::size_t i = 0; i < gridResultColumns().size(); ++i) {
+    csv += (i ? "," : "") + gridResultColumns()[i];
   }
   const auto row = [](int agents, const char* status, const char* cost, const char* valid,
                       const char* algo) {

@@ -5,9 +5,9 @@
 #include <string>
 
 #include "experiment_fixture.hpp"
+#include "mrmp/error.hpp"
 #include "mrmp/experiments/csv_table.hpp"
 #include "mrmp/experiments/results_merge.hpp"
-#include "mrmp/error.hpp"
 
 namespace mrmp {
 namespace {
@@ -52,8 +52,12 @@ TEST(ResultRow, RoundTripsThroughCsv) {
   std::vector<std::string> bad = toFields(r);
   bad[4] = "many";
   EXPECT_THROW(rowFromFields(bad), InputError);
-  EXPECT_EQ(resultColumns().size(), 26u);
+  EXPECT_EQ(resultColumns().size(), 32u);
   EXPECT_EQ(resultColumns()[8], "total_nodes");
+  EXPECT_EQ(resultColumns()[26], "roadmap");
+  // The representation columns come last, so older files' header is a prefix of ours.
+  EXPECT_EQ(gridResultColumns(),
+            std::vector<std::string>(resultColumns().begin(), resultColumns().begin() + 26));
 }
 
 TEST(ResultsFile, HeaderOnceRowsAppendedPartialLineDropped) {

@@ -1,0 +1,137 @@
+// `mrmp experiment` over robot problems and roadmap representations, end to end: the rows'
+// representation columns, validated solutions, one conflict table per (problem, representation),
+// resuming, the report grouped by representation, and one-line errors for bad sweep files.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <fstream>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "cli_fixture.hpp"
+#include "mrmp/envs/problem.hpp"
+#include "mrmp/envs/problem_file.hpp"
+#include "mrmp/experiments/csv_table.hpp"
+#include "mrmp/experiments/result_row.hpp"
+
+namespace mrmp {
+namespace {
+
+const std::string kProblem = (testing::dataDir() / "wall-discs-4.yaml").string();
+
+/// Vertices of the problem's lattice at `resolution` points per unit, built here.
+std::size_t latticeVertices(int resolution) {
+  ProblemSpec spec = parseProblemFile(kProblem);
+  spec.roadmap.kind = RoadmapKind::Lattice;
+  spec.roadmap.spacing = 1.0 / resolution;
+  return buildSetting(spec)->representation.vertices;
+}
+
+class ExperimentProblemsTest : public testing::CliTest {
+ protected:
+  void write(const std::string& name, const std::string& text) {
+    std::ofstream(path(name), std::ios::binary) << text;
+  }
+};
+
+TEST_F(ExperimentProblemsTest, ProblemsTimesRoadmapsEndToEnd) {
+  write("sweep.yaml", "name: reps\nproblems: [" + kProblem +
+                          "]\nroadmaps:\n"
+                          "  - {kind: prm, vertices: [20, 40], k: 6, seed: 2}\n"
+                          "  - {kind: lattice, resolution: [1, 2]}\n"
+                          "solvers: [cbs, cbswp]\nagents: [1, 2, 4]\ntime_limit: 20\n");
+  ASSERT_EQ(run("experiment '" + path("sweep.yaml") + "' --dry-run"), 0) << err();
+  EXPECT_NE(out().find("8 series (problems x roadmaps x solvers x seeds = 1 x 4 x 2 x 1)"),
+            std::string::npos)
+      << out();
+  ASSERT_EQ(run("experiment '" + path("sweep.yaml") + "' --jobs 2 --out '" + path("out") + "'"), 0)
+      << err();
+  // 24 instances, one conflict table per representation (before: one per instance).
+  EXPECT_NE(out().find("24 instances run"), std::string::npos) << out();
+  EXPECT_NE(out().find("4 conflict tables built"), std::string::npos) << out();
+
+  const CsvTable t = readCsv(path("out/results.csv"));
+  ASSERT_EQ(t.header, resultColumns());
+  ASSERT_EQ(t.rows.size(), 24u);
+  const std::map<std::string, std::size_t> vertices = {
+      {"prm vertices=20;k=6;seed=2", 20},
+      {"prm vertices=40;k=6;seed=2", 40},
+      {"lattice resolution=1", latticeVertices(1)},
+      {"lattice resolution=2", latticeVertices(2)}};
+  EXPECT_EQ(vertices.at("lattice resolution=1"), 8u);  // 3 x 3 inner points, one in the wall
+  std::map<std::string, std::set<std::string>> table_times;
+  std::map<std::string, int> rows_of;
+  for (const auto& fields : t.rows) {
+    const ResultRow r = rowFromFields(fields);
+    const std::string rep = r.roadmap + " " + r.roadmap_params;
+    SCOPED_TRACE(rep + " " + r.algorithm + " " + std::to_string(r.agents));
+    ASSERT_EQ(vertices.count(rep), 1u);
+    ++rows_of[rep];
+    EXPECT_EQ(r.map_name, "wall-discs-4");
+    EXPECT_EQ(r.edge_check, "swept");  // the problem file's
+    EXPECT_EQ(r.resolution, r.roadmap == "lattice" ? std::stoi(r.roadmap_params.substr(11)) : 1);
+    EXPECT_EQ(r.roadmap_vertices, std::optional<std::uint64_t>(vertices.at(rep)));
+    ASSERT_TRUE(r.roadmap_edges.has_value());
+    EXPECT_GT(*r.roadmap_edges, 0u);
+    ASSERT_TRUE(r.roadmap_s && r.conflict_table_s);
+    EXPECT_GT(*r.conflict_table_s, 0.0);
+    table_times[rep].insert(fields[31]);
+    // Every solution was validated in its child, and every instance's setup worked.
+    EXPECT_NE(r.status, "error");
+    EXPECT_NE(r.status, "crash");
+    if (r.solved()) {
+      EXPECT_EQ(r.valid, std::optional<bool>(true));
+      EXPECT_EQ(r.cost, std::optional<double>(double(*r.soc_steps)));  // timesteps
+    }
+    if (r.agents == 1) {
+      EXPECT_TRUE(r.solved());
+    }
+  }
+  EXPECT_EQ(rows_of.size(), 4u);
+  // Every row of a representation used the same table: one build time, recorded once.
+  for (const auto& [rep, times] : table_times) EXPECT_EQ(times.size(), 1u) << rep;
+
+  // A rerun finds every instance done and builds nothing.
+  ASSERT_EQ(run("experiment '" + path("sweep.yaml") + "' --jobs 2 --out '" + path("out") + "'"), 0)
+      << err();
+  EXPECT_NE(out().find("0 instances run"), std::string::npos) << out();
+  EXPECT_NE(out().find("24 already in the results"), std::string::npos) << out();
+  EXPECT_EQ(out().find("conflict tables built"), std::string::npos) << out();
+
+  // The report: Table II per representation, with the recorded vertex counts.
+  ASSERT_EQ(run("report '" + path("out/results.csv") + "' --out '" + path("report") + "'"), 0)
+      << err();
+  const CsvTable summary = readCsv(path("report/summary.csv"));
+  ASSERT_EQ(summary.rows.size(), 8u);
+  EXPECT_EQ(summary.header[2], "roadmap");
+  EXPECT_EQ(summary.rows[0][2], "prm vertices=20;k=6;seed=2");
+  EXPECT_EQ(summary.rows[0][3], "20");
+  EXPECT_EQ(summary.rows[7][2], "lattice resolution=2");
+  EXPECT_EQ(summary.rows[7][3], std::to_string(latticeVertices(2)));
+}
+
+TEST_F(ExperimentProblemsTest, BadSweepFilesAreOneLineErrors) {
+  const std::string head =
+      "problems: [" + kProblem + "]\nsolvers: [cbs]\nagents: [2]\ntime_limit: 5\nroadmaps:\n";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"  - {kind: grid, resolution: [1, 2]}\n",
+       ":6: roadmaps[0]: grid roadmaps need MovingAI maps (maps:); " + kProblem +
+           " has a mesh workspace"},
+      {"  - {kind: voronoi}\n", ":6: roadmaps[0].kind: unknown roadmap kind 'voronoi'"},
+      {"  - {kind: prm, vertices: -5}\n",
+       ":6: roadmaps[0].vertices: must be in [2, 10000000], got -5"},
+  };
+  for (const auto& [roadmaps, expected] : cases) {
+    write("bad.yaml", head + roadmaps);
+    EXPECT_EQ(run("experiment '" + path("bad.yaml") + "' --dry-run"), 2) << roadmaps;
+    const std::string e = err();
+    EXPECT_NE(e.find("mrmp: error: " + path("bad.yaml") + expected), std::string::npos) << e;
+    EXPECT_EQ(std::count(e.begin(), e.end(), '\n'), 1) << e;
+  }
+}
+
+}  // namespace
+}  // namespace mrmp
