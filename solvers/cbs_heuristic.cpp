@@ -99,35 +99,6 @@ struct UnitSteps {
   }
 };
 
-// The places of b that collide with a's place, cached per place of a.
-class CollisionCache {
- public:
-  CollisionCache(const ConflictChecker& checker, AgentId a, AgentId b, bool motions)
-      : checker_(checker), a_(a), b_(b), motions_(motions) {}
-  bool collide(const Place& pa, const Place& pb) {
-    auto it = hits_.find(placeKey(pa));
-    if (it == hits_.end()) {
-      std::vector<Place> out;
-      if (motions_) {
-        checker_.conflictingMotions(a_, pa, b_, out);
-      } else {
-        checker_.conflictingStates(a_, pa, b_, out);
-      }
-      std::vector<std::uint64_t> keys;
-      for (const Place& p : out) keys.push_back(placeKey(p));
-      std::sort(keys.begin(), keys.end());
-      it = hits_.emplace(placeKey(pa), std::move(keys)).first;
-    }
-    return std::binary_search(it->second.begin(), it->second.end(), placeKey(pb));
-  }
-
- private:
-  const ConflictChecker& checker_;
-  AgentId a_, b_;
-  bool motions_;
-  std::unordered_map<std::uint64_t, std::vector<std::uint64_t>> hits_;
-};
-
 }  // namespace
 
 long long minimumVertexCover(const std::vector<std::pair<AgentId, AgentId>>& edges,
@@ -151,35 +122,66 @@ long long minimumVertexCover(const std::vector<std::pair<AgentId, AgentId>>& edg
   }
 }
 
-bool mddsAlwaysConflict(const ConflictChecker& checker, const Roadmap& roadmap_a, AgentId a,
+bool PlaceCollisions::collide(AgentId a, const Place& pa, AgentId b, const Place& pb, bool motion) {
+  auto& index = index_[{checker_.robotType(a), checker_.robotType(b), motion}];
+  if (!index) index = std::make_unique<FlatMap64>();
+  auto [slot, added] = index->insert(placeKey(pa), std::uint32_t(ranges_.size()));
+  if (added) {
+    out_.clear();
+    if (motion) {
+      checker_.conflictingMotions(a, pa, b, out_);
+    } else {
+      checker_.conflictingStates(a, pa, b, out_);
+    }
+    const auto begin = std::uint32_t(keys_.size());
+    for (const Place& p : out_) keys_.push_back(placeKey(p));
+    std::sort(keys_.begin() + begin, keys_.end());
+    ranges_.push_back({begin, std::uint32_t(keys_.size())});
+  }
+  const auto [begin, end] = ranges_[*slot];
+  return std::binary_search(keys_.begin() + begin, keys_.begin() + end, placeKey(pb));
+}
+
+void PlaceCollisions::clear() {
+  index_.clear();
+  ranges_.clear();
+  keys_.clear();
+}
+
+bool mddsAlwaysConflict(PlaceCollisions& collisions, const Roadmap& roadmap_a, AgentId a,
                         const Mdd& ma, const Roadmap& roadmap_b, AgentId b, const Mdd& mb,
                         std::uint64_t budget) {
   if (ma.empty() || mb.empty()) return false;
   const UnitSteps ua(roadmap_a, ma), ub(roadmap_b, mb);
-  CollisionCache states(checker, a, b, false), motions(checker, a, b, true);
-  const Timestep horizon = std::max(ma.cost(), mb.cost());
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> level, next;
-  if (!states.collide(ua.place[0], ub.place[0])) level.push_back({0, 0});
+  auto states = [&](const Place& pa, const Place& pb) {
+    return collisions.collide(a, pa, b, pb, false);
+  };
+  auto motions = [&](const Place& pa, const Place& pb) {
+    return collisions.collide(a, pa, b, pb, true);
+  };
+  // Depth first: when the agents are independent (the common case) a conflict-free pair of
+  // paths turns up after a few steps. A pair of positions fixes the time (but for both goals,
+  // the end), so each is explored once.
+  if (states(ua.place[0], ub.place[0])) return true;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> stack{{0, 0}};
   FlatMap64 seen;
-  for (Timestep t = 0; t < horizon && !level.empty(); ++t) {
-    next.clear();
-    seen.clear();
-    for (const auto& [pa, pb] : level) {
-      for (const UnitSteps::Move& x : ua.moves[pa]) {
-        for (const UnitSteps::Move& y : ub.moves[pb]) {
-          if (budget == 0) return false;
-          --budget;
-          if (motions.collide(x.motion, y.motion)) continue;
-          if (!seen.insert((std::uint64_t(x.next) << 32) | y.next, 0).second) continue;
-          if (states.collide(ua.place[x.next], ub.place[y.next])) continue;
-          next.push_back({x.next, y.next});
-        }
+  seen.insert(0, 0);
+  while (!stack.empty()) {
+    const auto [pa, pb] = stack.back();
+    stack.pop_back();
+    if (pa == ua.goal && pb == ub.goal) return false;
+    for (const UnitSteps::Move& x : ua.moves[pa]) {
+      for (const UnitSteps::Move& y : ub.moves[pb]) {
+        if (budget == 0) return false;
+        --budget;
+        if (motions(x.motion, y.motion)) continue;
+        if (states(ua.place[x.next], ub.place[y.next])) continue;
+        if (!seen.insert((std::uint64_t(x.next) << 32) | y.next, 0).second) continue;
+        stack.push_back({x.next, y.next});
       }
     }
-    level.swap(next);
   }
-  // Every position reached at the horizon is both goals: the MDDs end there.
-  return level.empty();
+  return true;
 }
 
 CbsReasoner::CbsReasoner(const Instance& instance, const ConflictChecker& checker,
@@ -187,7 +189,8 @@ CbsReasoner::CbsReasoner(const Instance& instance, const ConflictChecker& checke
     : instance_(instance),
       checker_(checker),
       distances_(std::move(distances)),
-      fill_(std::move(fill)) {}
+      fill_(std::move(fill)),
+      collisions_(checker) {}
 
 const Mdd& CbsReasoner::mdd(AgentId a, std::uint32_t cnode, Timestep cost) {
   auto& slot = mdds_[(std::uint64_t(a) << 32) | cnode];
@@ -208,6 +211,7 @@ void CbsReasoner::startNode() {
     mdd_size_ = 0;
   }
   if (dependent_.size() > (std::size_t(1) << 20)) dependent_.clear();
+  if (collisions_.size() > (std::size_t(1) << 24)) collisions_.clear();
 }
 
 Cardinality CbsReasoner::classify(const Conflict& c, const Mdd& ma, const Mdd& mb) noexcept {
@@ -235,7 +239,7 @@ long long CbsReasoner::heuristic(CbsHeuristic kind, const std::vector<Conflict>&
     auto [it, added] = dependent_.emplace(std::make_tuple(c.a, na, c.b, nb), false);
     if (added) {
       it->second =
-          mddsAlwaysConflict(checker_, instance_.roadmap(c.a), c.a, mdd(c.a, na, cost(c.a)),
+          mddsAlwaysConflict(collisions_, instance_.roadmap(c.a), c.a, mdd(c.a, na, cost(c.a)),
                              instance_.roadmap(c.b), c.b, mdd(c.b, nb, cost(c.b)));
     }
     if (it->second) edges.push_back({c.a, c.b});

@@ -21,6 +21,7 @@
 #include "mrmp/conflict_checker.hpp"
 #include "mrmp/instance.hpp"
 #include "mrmp/solvers/constraint_table.hpp"
+#include "mrmp/solvers/detail/flat_hash.hpp"
 #include "mrmp/solvers/distance_table.hpp"
 #include "mrmp/solvers/mdd.hpp"
 
@@ -54,10 +55,31 @@ enum class Cardinality : std::uint8_t {
 long long minimumVertexCover(const std::vector<std::pair<AgentId, AgentId>>& edges,
                              std::uint64_t budget = 1u << 16);
 
+/// Which places of two agents collide, from ConflictChecker::conflictingStates / Motions,
+/// remembered per pair of robot types (ConflictChecker::robotType) so that the checker is asked
+/// once per place.
+class PlaceCollisions {
+ public:
+  explicit PlaceCollisions(const ConflictChecker& checker) : checker_(checker) {}
+  /// Whether agent a at `pa` and agent b at `pb` collide (`motion`: places over [t, t+1]).
+  bool collide(AgentId a, const Place& pa, AgentId b, const Place& pb, bool motion);
+  /// Places remembered (a size for a memory budget).
+  std::size_t size() const noexcept { return keys_.size(); }
+  /// Forgets everything.
+  void clear();
+
+ private:
+  const ConflictChecker& checker_;
+  std::map<std::tuple<std::uint32_t, std::uint32_t, bool>, std::unique_ptr<FlatMap64>> index_;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> ranges_;  // into keys_, sorted
+  std::vector<std::uint64_t> keys_;
+  std::vector<Place> out_;
+};
+
 /// Whether agents a and b, each on some path of its MDD, always conflict: true when no pair of
-/// paths of `ma` and `mb` is conflict-free under `checker` (they are dependent); false when one
-/// is, or when `budget` joint states did not suffice to decide (an admissible answer).
-bool mddsAlwaysConflict(const ConflictChecker& checker, const Roadmap& roadmap_a, AgentId a,
+/// paths of `ma` and `mb` is conflict-free (they are dependent); false when one is, or when
+/// `budget` joint moves did not suffice to decide (an admissible answer).
+bool mddsAlwaysConflict(PlaceCollisions& collisions, const Roadmap& roadmap_a, AgentId a,
                         const Mdd& ma, const Roadmap& roadmap_b, AgentId b, const Mdd& mb,
                         std::uint64_t budget = 1u << 18);
 
@@ -99,6 +121,7 @@ class CbsReasoner {
   ConstraintTable table_;
   std::unordered_map<std::uint64_t, std::unique_ptr<Mdd>> mdds_;
   std::size_t mdd_size_ = 0;
+  PlaceCollisions collisions_;
   std::map<std::tuple<AgentId, std::uint32_t, AgentId, std::uint32_t>, bool> dependent_;
 };
 
