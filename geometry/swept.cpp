@@ -119,7 +119,10 @@ struct PlacedPiece {
   double radius = 0.0;
 
   void place(const PlanarOutline::Piece& piece, const Pose2& p) {
-    const double c = std::cos(p.yaw), s = std::sin(p.yaw);
+    place(piece, p, std::cos(p.yaw), std::sin(p.yaw));
+  }
+  // With c = cos(p.yaw) and s = sin(p.yaw).
+  void place(const PlanarOutline::Piece& piece, const Pose2& p, double c, double s) {
     corners.resize(piece.corners.size());
     for (std::size_t i = 0; i < corners.size(); ++i) {
       const Vec2& q = piece.corners[i];
@@ -294,11 +297,17 @@ PlanarOutline::PlanarOutline(const RigidBody& body) {
 
 bool surelyApart(const PlanarOutline& oa, const Pose2& pa, const PlanarOutline& ob,
                  const Pose2& pb) {
-  thread_local PlacedPiece px, py;
+  // Each piece placed once (reused: no allocation per test).
+  thread_local PlacedPiece px;
+  thread_local std::vector<PlacedPiece> pys;
+  const double ca = std::cos(pa.yaw), sa = std::sin(pa.yaw);
+  const double cb = std::cos(pb.yaw), sb = std::sin(pb.yaw);
+  if (pys.size() < ob.pieces().size()) pys.resize(ob.pieces().size());
+  for (std::size_t k = 0; k < ob.pieces().size(); ++k) pys[k].place(ob.pieces()[k], pb, cb, sb);
   for (const auto& x : oa.pieces()) {
-    px.place(x, pa);
-    for (const auto& y : ob.pieces()) {
-      py.place(y, pb);
+    px.place(x, pa, ca, sa);
+    for (std::size_t k = 0; k < ob.pieces().size(); ++k) {
+      const PlacedPiece& py = pys[k];
       Vec2 dir;
       if (!(polygonGap(px.corners, py.corners, dir) - px.radius - py.radius > kSureClearance)) {
         return false;
