@@ -54,8 +54,11 @@
 /// our roadmaps and footprint conflicts.
 ///
 /// Registry name "cbsh": this class with prioritize_conflicts, bypass and heuristic=dg, the
-/// best combination measured on MovingAI instances (random-32-32-10, room-32-32-4,
-/// maze-32-32-2; r = 1 and 2).
+/// best combination measured (random-32-32-10, room-32-32-4, maze-32-32-2 at r = 1 and 2,
+/// scenarios 1-2, 10 to 30 agents, 20 s each, one run on a loaded machine): it solved 27 of 28
+/// instances (vanilla 23, prioritisation or bypass alone 23-25, cg or dg alone 24, all three
+/// with cg 26) and, on the 23 that all solved, expanded 0.04 of vanilla's nodes in 0.18 of its
+/// CPU time (with cg instead of dg: 0.16; each option alone: 0.31 - 0.73).
 ///
 /// Low level: "low_level" = astar (default: the study's constraint trees) or sipp
 /// (solvers/sipp.hpp: paths of the same optimal costs, so the same solution costs, with far fewer
