@@ -10,6 +10,7 @@
 #include "mrmp/envs/problem.hpp"
 #include "mrmp/envs/problem_file.hpp"
 #include "mrmp/envs/roadmap_conflict_checker.hpp"
+#include "mrmp/solvers/sipp.hpp"
 #include "mrmp/solvers/solver_registry.hpp"
 #include "mrmp/solvers/space_time_astar.hpp"
 #include "mrmp/solvers/team_view.hpp"
@@ -61,6 +62,69 @@ void BM_SpaceTimeAStar(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_SpaceTimeAStar)->Arg(1)->Arg(4)->Unit(benchmark::kMicrosecond);
+
+// A waiting-heavy query, space-time A* (range(0) = 0) against SIPP (1) at resolution range(1):
+// each agent's goal is occupied until 40 timesteps after the agent could first be there (another
+// agent leaving late), so every state that can still make it in time ties on f; with range(2),
+// ties go to fewer conflicts with the other agents' unconstrained paths (an avoidance table).
+void BM_LowLevelWaiting(benchmark::State& state) {
+  const mrmp::GridMap map = randomMap(64, 20);
+  mrmp::GridSettings settings;
+  settings.resolution = int(state.range(1));
+  auto setting = mrmp::buildGridSetting(map, settings);
+  const auto scen = mrmp::generateScenario(map, "m.map", 16, 3);
+  const mrmp::Problem p = mrmp::buildGridProblem(setting, scen, 16);
+  std::vector<mrmp::DistanceTable> h;
+  for (const auto& a : p.instance.agents) h.emplace_back(*a.roadmap, a.goal);
+  mrmp::LowLevelParams params;
+  params.kind = state.range(0) ? mrmp::LowLevelKind::Sipp : mrmp::LowLevelKind::AStar;
+  mrmp::SpaceTimeAStar astar(params);
+  mrmp::Sipp sipp(params);
+  mrmp::ConstraintTable table;
+  const mrmp::Termination term;
+  std::vector<mrmp::ConflictAvoidanceTable> cats(16);
+  if (state.range(2)) {
+    std::vector<mrmp::Path> paths;
+    for (std::size_t a = 0; a < 16; ++a) {
+      table.reset(p.instance.agents[a].goal);
+      paths.push_back(
+          astar.search(*p.instance.agents[a].roadmap, p.instance.agents[a].start, h[a], table, term)
+              .path);
+    }
+    for (std::size_t a = 0; a < 16; ++a) {
+      std::vector<mrmp::Reservation> res;
+      for (std::size_t b = 0; b < 16; ++b) {
+        if (b == a) continue;
+        for (const mrmp::PathStep& s : paths[b]) {
+          res.push_back({mrmp::Reservation::Kind::Vertex, false, s.vertex, s.time});
+        }
+      }
+      cats[a].add(res);
+    }
+  }
+  std::uint64_t expanded = 0, searches = 0;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const std::size_t a = i++ % 16;
+    const auto& agent = p.instance.agents[a];
+    table.reset(agent.goal);
+    const mrmp::Timestep busy = h[a][agent.start] + 40;
+    for (mrmp::Timestep t = 0; t < busy; ++t) table.forbidVertex(agent.goal, t);
+    const mrmp::ConflictAvoidanceTable* cat = state.range(2) ? &cats[a] : nullptr;
+    const mrmp::LowLevelResult r =
+        params.kind == mrmp::LowLevelKind::Sipp
+            ? sipp.search(*agent.roadmap, agent.start, h[a], table, term, cat)
+            : astar.search(*agent.roadmap, agent.start, h[a], table, term, cat);
+    expanded += r.expanded;
+    ++searches;
+    benchmark::DoNotOptimize(r);
+  }
+  state.counters["expanded"] = double(expanded) / double(std::max<std::uint64_t>(searches, 1));
+}
+BENCHMARK(BM_LowLevelWaiting)
+    ->ArgNames({"sipp", "r", "cat"})
+    ->ArgsProduct({{0, 1}, {1, 4}, {0, 1}})
+    ->Unit(benchmark::kMicrosecond);
 
 void BM_FirstConflict(benchmark::State& state) {
   const mrmp::GridMap map = randomMap(32, 10);

@@ -3,13 +3,14 @@
 // study's reported time and cost.
 //
 // Usage: study_sample [--reference DIR] [--movingai DIR] [--time-limit S] [--filter TEXT]
-//                     [--csv OUT.csv]
+//                     [--csv OUT.csv] [--params KEY=VALUE,...]
 // Defaults: ../shared/reference and ../shared/benchmarks/movingai next to the repository,
 // 60 s. `--filter` keeps rows whose "map,resolution,algorithm" contains TEXT, the algorithm
 // named as in the registry (e.g. "room-32-32-4,2," or ",4,cbswp"). Prints the median time ratio
 // (study / ours) per algorithm and overall, the worst instance, instances not solved within the
 // limit, any cost mismatch (CBS must equal the study's optimum; CBSw/P must not be below it), and
-// the peak memory of the process.
+// the peak memory of the process, and how many solved instances took longer than the study did.
+// `--params` passes solver parameters to every solver (e.g. "low_level=sipp").
 
 #include <sys/resource.h>
 
@@ -61,9 +62,10 @@ int main(int argc, char** argv) {
   fs::path movingai = repo.parent_path() / "shared" / "benchmarks" / "movingai";
   double limit = 60;
   std::string filter, csv;
+  mrmp::ParamList params;
   const char* help =
       "usage: study_sample [--reference DIR] [--movingai DIR] [--time-limit S] [--filter TEXT] "
-      "[--csv OUT.csv]\n";
+      "[--csv OUT.csv] [--params KEY=VALUE,...]\n";
   for (int i = 1; i < argc; i += 2) {
     const std::string k = argv[i];
     if (k == "-h" || k == "--help") {
@@ -85,7 +87,20 @@ int main(int argc, char** argv) {
       filter = v;
     else if (k == "--csv")
       csv = v;
-    else {
+    else if (k == "--params") {
+      std::size_t from = 0;
+      while (from <= v.size()) {
+        const std::size_t comma = std::min(v.find(',', from), v.size());
+        const std::string item = v.substr(from, comma - from);
+        const std::size_t eq = item.find('=');
+        if (eq == std::string::npos || eq == 0) {
+          std::cerr << "study_sample: --params: expected KEY=VALUE, got '" << item << "'\n";
+          return 2;
+        }
+        params.emplace_back(item.substr(0, eq), item.substr(eq + 1));
+        from = comma + 1;
+      }
+    } else {
       std::cerr << "study_sample: unknown option " << k << "\n" << help;
       return 2;
     }
@@ -108,7 +123,7 @@ int main(int argc, char** argv) {
     std::vector<std::string> unsolved, mismatched;
     double worst_time = 0;
     std::string worst;
-    int runs = 0;
+    int runs = 0, slower = 0;
     for (const Row& row : rows) {
       const std::string key = row.map + "," + std::to_string(row.r) + "," + row.algorithm;
       if (!filter.empty() && key.find(filter) == std::string::npos) continue;
@@ -124,7 +139,7 @@ int main(int argc, char** argv) {
            (row.map + "-random-" + std::to_string(row.scenario) + ".scen"))
               .string());
       const mrmp::Problem p = mrmp::buildGridProblem(setting, scen, row.agents);
-      auto solver = mrmp::makeSolver(row.algorithm);
+      auto solver = mrmp::makeSolver(row.algorithm, params);
       const mrmp::Termination term = mrmp::Termination::after(limit);
       const mrmp::SolveResult res = solver->solve({p.instance, *p.conflicts, term, nullptr});
       ++runs;
@@ -147,6 +162,7 @@ int main(int argc, char** argv) {
           mismatched.push_back(name + ": cost below the optimum");
         }
         ratio = row.time / std::max(res.stats.runtime_s, 1e-6);
+        if (res.stats.runtime_s > row.time) ++slower;
         ratios[row.algorithm].push_back(ratio);
         all.push_back(ratio);
       }
@@ -172,6 +188,7 @@ int main(int argc, char** argv) {
     std::cout << "  all: median speed-up " << median(all) << "x\n"
               << "  slowest instance: " << std::setprecision(3) << worst_time << " s, " << worst
               << "\n"
+              << "  solved but slower than the study: " << slower << "\n"
               << "  not solved within the limit: " << unsolved.size() << "\n";
     for (const auto& u : unsolved) std::cout << "    " << u << "\n";
     std::cout << "  cost mismatches or invalid plans: " << mismatched.size() << "\n";

@@ -13,13 +13,14 @@ std::uint32_t entryKey(ConstraintTable::EntryKind kind, std::uint32_t id) noexce
   return (std::uint32_t(kind) << 30) | id;
 }
 
-// Same order as SpaceTimeAStar: smaller f, fewer conflicts, smaller h, later node.
+// Smaller f, fewer conflicts, closer to the goal, earlier arrival (g = f - h), later node.
 struct OpenOrder {
   template <class E>
   bool operator()(const E& a, const E& b) const noexcept {
     if (a.f != b.f) return a.f > b.f;
     if (a.conflicts != b.conflicts) return a.conflicts > b.conflicts;
-    if (a.h != b.h) return a.h > b.h;
+    if (a.distance != b.distance) return a.distance > b.distance;
+    if (a.f - a.h != b.f - b.h) return a.f - a.h > b.f - b.h;
     return a.node < b.node;
   }
 };
@@ -188,7 +189,7 @@ LowLevelResult Sipp::search(const Roadmap& roadmap, VertexId start, const Distan
     nodes_.push_back(Node{v, edge, t, interval, parent, conflicts});
     closed_.push_back(0);
     const Timestep h = std::max(distances[v], goal_free - t);
-    open_.push_back(OpenEntry{t + h, conflicts, h, id});
+    open_.push_back(OpenEntry{t + h, conflicts, distances[v], h, id});
     std::push_heap(open_.begin(), open_.end(), OpenOrder{});
     ++result.generated;
   };

@@ -44,7 +44,11 @@ namespace mrmp {
 /// Tie-breaking: with an avoidance table, intervals are further split wherever its counts at
 /// the vertex change (SIPPS's soft intervals; consecutive pieces are joined by waiting), and a
 /// state carries the conflicts counted along its waits and moves; among states of equal f the
-/// fewer conflicts go first, then the deeper, then the newer. Unlike SpaceTimeAStar this does
+/// fewer conflicts go first, then the one closer to the goal (its distance, ignoring time),
+/// then the earlier arrival, then the newer. On a plateau of equal f (an agent waiting for its
+/// goal: f is the goal's free time for every state that can still make it) this dives towards
+/// the goal, as SpaceTimeAStar's "deeper first" does, instead of sweeping the plateau by time.
+/// Unlike SpaceTimeAStar this does
 /// not always find the path with the fewest conflicts among the optimal ones (an edge's soft
 /// conflicts at the earliest departure are not traded for a later departure inside the same
 /// interval); costs are unaffected.
@@ -82,6 +86,7 @@ class Sipp {
   struct OpenEntry {
     Timestep f;
     std::uint32_t conflicts;
+    Timestep distance;  // to the goal, ignoring time
     Timestep h;
     std::uint32_t node;
   };
