@@ -5,10 +5,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "cli_fixture.hpp"
@@ -111,6 +113,84 @@ TEST_F(ExperimentProblemsTest, ProblemsTimesRoadmapsEndToEnd) {
   EXPECT_EQ(summary.rows[0][3], "20");
   EXPECT_EQ(summary.rows[7][2], "lattice resolution=2");
   EXPECT_EQ(summary.rows[7][3], std::to_string(latticeVertices(2)));
+}
+
+TEST_F(ExperimentProblemsTest, GeneratedProblemsAreWrittenAndRun) {
+  const std::string data = testing::dataDir().string();
+  write("sweep.yaml", "problems:\n  - generator: {workspace: " + data +
+                          "/wall.obj, bounds: [0, 0, 4, 4], robots: [" + data +
+                          "/../../robots/models/disc.urdf], count: 3, seeds: [1, 2]}\n"
+                          "roadmaps: [{kind: lattice, resolution: [1, 2]}]\n"
+                          "solvers: [cbs]\nagents: [1, 3]\ntime_limit: 20\n");
+  ASSERT_EQ(run("experiment '" + path("sweep.yaml") + "' --jobs 2 --out '" + path("out") + "'"), 0)
+      << err();
+  EXPECT_NE(out().find("4 conflict tables built"), std::string::npos) << out();
+  for (const char* f : {"out/problems/wall-3-1.yaml", "out/problems/wall-3-2.yaml"}) {
+    EXPECT_TRUE(std::filesystem::is_regular_file(path(f))) << f;
+  }
+  const CsvTable t = readCsv(path("out/results.csv"));
+  ASSERT_EQ(t.rows.size(), 8u);
+  std::set<int> scenarios;
+  for (const auto& fields : t.rows) {
+    const ResultRow r = rowFromFields(fields);
+    EXPECT_EQ(r.map_name, "wall-3");
+    EXPECT_EQ(r.roadmap, "lattice");
+    scenarios.insert(r.scenario);
+    // The generator puts every start and goal on both lattices, each goal reachable.
+    EXPECT_NE(r.status, "error") << testing::CliTest::slurp(path("out/results.csv"));
+    if (r.agents == 1) {
+      EXPECT_TRUE(r.solved());
+    }
+    if (r.solved()) {
+      EXPECT_EQ(r.valid, std::optional<bool>(true));
+    }
+  }
+  EXPECT_EQ(scenarios, (std::set<int>{1, 2}));
+}
+
+TEST_F(ExperimentProblemsTest, GridSweepsResumeIntoResultsFilesOfTheOlderColumns) {
+  std::filesystem::copy_file(testing::dataDir() / "open-4x4.map", path("open-4x4.map"));
+  std::filesystem::copy_file(testing::dataDir() / "open-4x4.scen", path("open-4x4-random-1.scen"));
+  write("sweep.yaml",
+        "maps: [open-4x4.map]\nscenarios: {dir: ., ids: [1]}\nresolutions: [1]\n"
+        "solvers: [cbs]\nagents: [1, 2]\ntime_limit: 10\n");
+  const std::string sweep = "experiment '" + path("sweep.yaml") + "' --out '" + path("out") + "'";
+  ASSERT_EQ(run(sweep), 0) << err();
+  // The file as the version before the representation columns wrote it, its 2-agent row not
+  // yet run.
+  CsvTable t = readCsv(path("out/results.csv"));
+  ASSERT_EQ(t.rows.size(), 2u);
+  EXPECT_EQ(t.rows[0][26], "grid");
+  EXPECT_EQ(t.rows[0][27], "resolution=1");
+  EXPECT_EQ(t.rows[0][28], "16");  // the 4 x 4 grid's vertices
+  t.header = gridResultColumns();
+  if (t.rows[0][4] != "1") std::swap(t.rows[0], t.rows[1]);
+  t.rows.resize(1);
+  t.rows[0].resize(gridResultColumns().size());
+  ASSERT_EQ(t.rows[0][4], "1");
+  writeCsv(t, path("out/results.csv"));
+  ASSERT_EQ(run(sweep), 0) << err();
+  EXPECT_NE(out().find("1 instances run"), std::string::npos) << out();
+  EXPECT_NE(out().find("1 already in the results"), std::string::npos) << out();
+  const CsvTable resumed = readCsv(path("out/results.csv"));
+  EXPECT_EQ(resumed.header, gridResultColumns());
+  ASSERT_EQ(resumed.rows.size(), 2u);
+  EXPECT_EQ(resumed.rows[1][4], "2");
+  // report and merge read it.
+  EXPECT_EQ(run("report '" + path("out/results.csv") + "' --out '" + path("report") + "'"), 0)
+      << err();
+  EXPECT_EQ(run("merge '" + path("merged.csv") + "' '" + path("out/results.csv") + "'"), 0)
+      << err();
+}
+
+TEST_F(ExperimentProblemsTest, ThePrmDensityPresetParses) {
+  const std::string preset =
+      (std::filesystem::path(MRMP_SOURCE_DIR) / "experiments/presets/prm-density.yaml").string();
+  ASSERT_EQ(run("experiment '" + preset + "' --dry-run"), 0) << err();
+  EXPECT_NE(out().find("prm-density: 10 series (problems x roadmaps x solvers x seeds = 1 x 5 x "
+                       "2 x 1)"),
+            std::string::npos)
+      << out();
 }
 
 TEST_F(ExperimentProblemsTest, BadSweepFilesAreOneLineErrors) {
