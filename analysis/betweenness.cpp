@@ -81,23 +81,16 @@ class Worker {
   // roadmaps larger than the caches this saves a quarter of the time.
   static constexpr std::size_t kPrefetch = 16;
 
-  // Ask for the cache lines a visit of v reads first: its adjacency and its own state.
-  void prefetchForward(std::uint32_t v) const {
+  // Ask for the cache lines a visit of v reads first: its adjacency, its count and `state`
+  // (its distance in the forward pass, its sum in the backward pass).
+  void prefetchVisit(std::uint32_t v, const void* state) const {
 #if defined(__GNUC__)
     __builtin_prefetch(g_.targets.data() + g_.offsets[v]);
-    __builtin_prefetch(dist32_.data() + v);
+    __builtin_prefetch(state);
     __builtin_prefetch(val_.data() + v);
 #else
     (void)v;
-#endif
-  }
-  void prefetchBackward(std::uint32_t v) const {
-#if defined(__GNUC__)
-    __builtin_prefetch(g_.targets.data() + g_.offsets[v]);
-    __builtin_prefetch(val_.data() + v);
-    __builtin_prefetch(acc_.data() + v);
-#else
-    (void)v;
+    (void)state;
 #endif
   }
 
@@ -105,19 +98,26 @@ class Worker {
   // gets too large. Extended counts: always succeeds; notes whether extension was needed.
   template <bool Extended>
   bool run(std::uint32_t s) {
-    bool big = false;
     if (g_.weights.empty()) {
-      const std::size_t reached = bfs<Extended>(s, big);
-      if (!Extended && big) return reset(reached, dist32_.data(), kUnseen32), false;
-      backward<Extended>(reached, dist32_.data(), [](std::uint32_t) { return 1; });
-      reset(reached, dist32_.data(), kUnseen32);
-    } else {
-      const std::size_t reached = dijkstra<Extended>(s, big);
-      if (!Extended && big) return reset(reached, dist64_.data(), kUnseen64), false;
-      const std::uint32_t* wt = g_.weights.data();
-      backward<Extended>(reached, dist64_.data(), [wt](std::uint32_t e) { return wt[e]; });
-      reset(reached, dist64_.data(), kUnseen64);
+      Bfs search(*this);
+      return runWith<Extended>(s, search, dist32_.data(), kUnseen32,
+                               [](std::uint32_t) { return 1; });
     }
+    Dijkstra search(*this);
+    const std::uint32_t* wt = g_.weights.data();
+    return runWith<Extended>(s, search, dist64_.data(), kUnseen64,
+                             [wt](std::uint32_t e) { return wt[e]; });
+  }
+
+  // run() with the search that suits the roadmap: its distances `dist` (reset to `unseen` for
+  // the next source) and edge lengths `length(e)`.
+  template <bool Extended, class Search, class Dist, class Length>
+  bool runWith(std::uint32_t s, Search& search, Dist* dist, Dist unseen, Length length) {
+    bool big = false;
+    const std::size_t reached = forward<Extended>(s, big, search);
+    if (!Extended && big) return reset(reached, dist, unseen), false;
+    backward<Extended>(reached, dist, length);
+    reset(reached, dist, unseen);
     if (Extended) extended_ = big;
     return true;
   }
@@ -149,33 +149,25 @@ class Worker {
     return big || hi > 0;
   }
 
-  // Unweighted: BFS; a vertex's count is pulled from the neighbours one level closer when it is
-  // dequeued (they are all final then). Returns the number of vertices reached (in order_, by
-  // distance); sets `big` if a count reached kBlockSize (plain) or needed a block (extended).
-  template <bool Extended>
-  std::size_t bfs(std::uint32_t s, bool& big) {
+  // The forward pass from s, the same for both searches: vertices are settled in distance order
+  // (search.next), and a vertex's count is pulled from its settled neighbours on shortest paths
+  // while its edges are scanned (search.scan discovers or relaxes the others). Returns the
+  // number of vertices reached (in order_, by distance, for the backward pass); sets `big` if a
+  // count reached kBlockSize (plain: then stops early) or needed a block (extended).
+  template <bool Extended, class Search>
+  std::size_t forward(std::uint32_t s, bool& big, Search& search) {
     const std::uint32_t* off = g_.offsets.data();
     const std::uint32_t* tgt = g_.targets.data();
-    std::int32_t* dist = dist32_.data();
     const double* val = val_.data();
     const std::int32_t* block = block_.data();
-    std::uint32_t* order = order_.data();
-    std::size_t head = 0, tail = 1;
-    order[0] = s;
-    dist[s] = 0;
-    while (head < tail) {
-      if (head + kPrefetch < tail) prefetchForward(order[head + kPrefetch]);
-      const std::uint32_t v = order[head++];
-      const std::int32_t dv = dist[v], closer = dv - 1;
+    search.start(s);
+    std::uint32_t v;
+    while (search.next(v)) {
       double sum = v == s ? 1.0 : 0.0;
       std::int32_t lo = std::numeric_limits<std::int32_t>::max(), hi = 0;
       for (std::uint32_t e = off[v], end = off[v + 1]; e < end; ++e) {
         const std::uint32_t u = tgt[e];
-        const std::int32_t du = dist[u];
-        if (du == kUnseen32) {
-          dist[u] = dv + 1;
-          order[tail++] = u;
-        } else if (du == closer) {
+        if (search.scan(e, u)) {
           sum += val[u];
           if (Extended) {
             lo = std::min(lo, block[u]);
@@ -183,73 +175,133 @@ class Worker {
           }
         }
       }
-      const bool is_big = storeCount<Extended>(
-          v, sum, lo, hi,
-          [dist, closer](std::uint32_t, std::uint32_t u) { return dist[u] == closer; });
+      const bool is_big = storeCount<Extended>(v, sum, lo, hi, search.precedes());
       if (is_big) {
         big = true;
-        if (!Extended) return tail;
+        if (!Extended) return search.stop();
       }
     }
-    return tail;
+    return search.reached();
   }
 
-  // Weighted: Dijkstra with a binary heap (lazy deletion); a vertex's count is pulled from its
-  // settled neighbours on shortest paths when it is settled. Returns the number of vertices
-  // settled (in order_, by distance); `big` as for bfs().
-  template <bool Extended>
-  std::size_t dijkstra(std::uint32_t s, bool& big) {
-    const std::uint32_t* off = g_.offsets.data();
-    const std::uint32_t* tgt = g_.targets.data();
-    const std::uint32_t* wt = g_.weights.data();
-    std::int64_t* dist = dist64_.data();
-    const double* val = val_.data();
-    const std::int32_t* block = block_.data();
-    std::uint32_t* order = order_.data();
-    auto later = [](const HeapEntry& a, const HeapEntry& b) { return a.d > b.d; };
-    heap_.clear();
-    heap_.push_back({0, s});
-    dist[s] = 0;
-    std::size_t tail = 0;
-    while (!heap_.empty()) {
-      std::pop_heap(heap_.begin(), heap_.end(), later);
-      const HeapEntry top = heap_.back();
-      heap_.pop_back();
-      const std::uint32_t v = top.v;
-      if (top.d > dist[v]) continue;
-      order[tail++] = v;
-      const std::int64_t dv = top.d;
-      double sum = v == s ? 1.0 : 0.0;
-      std::int32_t lo = std::numeric_limits<std::int32_t>::max(), hi = 0;
-      for (std::uint32_t e = off[v], end = off[v + 1]; e < end; ++e) {
-        const std::uint32_t u = tgt[e];
-        const std::int64_t via = dv + wt[e];
-        if (via < dist[u]) {
-          dist[u] = via;
-          heap_.push_back({via, u});
-          std::push_heap(heap_.begin(), heap_.end(), later);
-        } else if (dist[u] + wt[e] == dv) {  // unsettled neighbours are at least dv away
-          sum += val[u];
-          if (Extended) {
-            lo = std::min(lo, block[u]);
-            hi = std::max(hi, block[u]);
-          }
-        }
-      }
-      const bool is_big = storeCount<Extended>(
-          v, sum, lo, hi,
-          [dist, wt, dv](std::uint32_t e, std::uint32_t u) { return dist[u] + wt[e] == dv; });
-      if (is_big) {
-        big = true;
-        if (!Extended) {
-          // Settled vertices are in order_; the others reached have a distance to reset too.
-          for (const HeapEntry& h : heap_) dist[h.v] = kUnseen64;
-          return tail;
-        }
-      }
+  // An entry of Dijkstra's heap: a vertex and a distance it was reached at.
+  struct HeapEntry {
+    std::int64_t d;
+    std::uint32_t v;
+  };
+
+  // Unweighted: BFS with order_ as its queue; a vertex is settled when it is dequeued (its
+  // neighbours one level closer are all final then).
+  class Bfs {
+   public:
+    explicit Bfs(Worker& w) : w_(w), dist_(w.dist32_.data()), order_(w.order_.data()) {}
+    void start(std::uint32_t s) {
+      order_[0] = s;
+      dist_[s] = 0;
+      head_ = 0;
+      tail_ = 1;
     }
-    return tail;
-  }
+    bool next(std::uint32_t& v) {
+      if (head_ >= tail_) return false;
+      if (head_ + kPrefetch < tail_) {
+        const std::uint32_t ahead = order_[head_ + kPrefetch];
+        w_.prefetchVisit(ahead, dist_ + ahead);
+      }
+      v = order_[head_++];
+      closer_ = dist_[v] - 1;
+      return true;
+    }
+    // Edge e of the vertex being settled leads to u: queues u if unseen; whether u precedes it.
+    bool scan(std::uint32_t, std::uint32_t u) {
+      const std::int32_t du = dist_[u];
+      if (du == kUnseen32) {
+        dist_[u] = closer_ + 2;
+        order_[tail_++] = u;
+        return false;
+      }
+      return du == closer_;
+    }
+    // Tells which neighbours (e, u) precede the vertex being settled (a copy: the search's own
+    // state stays in registers).
+    auto precedes() const {
+      return [dist = dist_, closer = closer_](std::uint32_t, std::uint32_t u) {
+        return dist[u] == closer;
+      };
+    }
+    std::size_t reached() const { return tail_; }
+    // Stops early: every vertex with a distance is in order_.
+    std::size_t stop() const { return tail_; }
+
+   private:
+    Worker& w_;
+    std::int32_t* dist_;
+    std::uint32_t* order_;
+    std::size_t head_ = 0, tail_ = 0;
+    std::int32_t closer_ = 0;  // the distance of the predecessors of the vertex being settled
+  };
+
+  // Weighted: Dijkstra with a binary heap (lazy deletion); a vertex is settled when it leaves the
+  // heap (unsettled neighbours are at least as far away then).
+  class Dijkstra {
+   public:
+    explicit Dijkstra(Worker& w)
+        : heap_(w.heap_),
+          dist_(w.dist64_.data()),
+          wt_(w.g_.weights.data()),
+          order_(w.order_.data()) {}
+    void start(std::uint32_t s) {
+      heap_.clear();
+      heap_.push_back({0, s});
+      dist_[s] = 0;
+      tail_ = 0;
+    }
+    bool next(std::uint32_t& v) {
+      while (!heap_.empty()) {
+        std::pop_heap(heap_.begin(), heap_.end(), later);
+        const HeapEntry top = heap_.back();
+        heap_.pop_back();
+        if (top.d > dist_[top.v]) continue;
+        v = top.v;
+        order_[tail_++] = v;
+        dv_ = top.d;
+        return true;
+      }
+      return false;
+    }
+    // Edge e of the vertex being settled leads to u: relaxes u; whether u precedes it.
+    bool scan(std::uint32_t e, std::uint32_t u) {
+      const std::int64_t via = dv_ + wt_[e];
+      if (via < dist_[u]) {
+        dist_[u] = via;
+        heap_.push_back({via, u});
+        std::push_heap(heap_.begin(), heap_.end(), later);
+        return false;
+      }
+      return dist_[u] + wt_[e] == dv_;
+    }
+    // Tells which neighbours (e, u) precede the vertex being settled.
+    auto precedes() const {
+      return [dist = dist_, wt = wt_, dv = dv_](std::uint32_t e, std::uint32_t u) {
+        return dist[u] + wt[e] == dv;
+      };
+    }
+    std::size_t reached() const { return tail_; }
+    // Stops early: settled vertices are in order_; the others reached have a distance to reset
+    // too.
+    std::size_t stop() {
+      for (const HeapEntry& h : heap_) dist_[h.v] = kUnseen64;
+      return tail_;
+    }
+
+   private:
+    static bool later(const HeapEntry& a, const HeapEntry& b) { return a.d > b.d; }
+    std::vector<HeapEntry>& heap_;
+    std::int64_t* dist_;
+    const std::uint32_t* wt_;
+    std::uint32_t* order_;
+    std::size_t tail_ = 0;
+    std::int64_t dv_ = 0;  // the distance of the vertex being settled
+  };
 
   template <bool Extended, class Dist, class Length>
   void backward(std::size_t reached, const Dist* dist, Length length) {
@@ -273,7 +325,10 @@ class Worker {
     double* val = val_.data();
     double* acc = acc_.data();
     for (std::size_t i = reached; i-- > 1;) {
-      if (i > kPrefetch) prefetchBackward(order[i - kPrefetch]);
+      if (i > kPrefetch) {
+        const std::uint32_t behind = order[i - kPrefetch];
+        prefetchVisit(behind, acc + behind);
+      }
       const std::uint32_t w = order[i];
       const Dist dw = dist[w];
       double sum = 0.0;
@@ -308,11 +363,6 @@ class Worker {
   void reset(std::size_t reached, Dist* dist, Dist unseen) {
     for (std::size_t i = 0; i < reached; ++i) dist[order_[i]] = unseen;
   }
-
-  struct HeapEntry {
-    std::int64_t d;
-    std::uint32_t v;
-  };
 
   const Csr& g_;
   bool linear_;
