@@ -35,12 +35,16 @@ struct ReportOutcome {
 
 /// Writes into `out_dir`:
 /// - summary.csv (map,resolution,vertices,algorithm,min_agents,max_agents,instances_solved, see
-///   summarize()) and summary.md, the same as a Table II style Markdown table;
+///   summarize()) and summary.md, the same as a Table II style Markdown table; with rows of other
+///   representations than grids (the roadmap columns), a roadmap column after resolution and
+///   one cell per (problem, representation);
 /// - figures/<map|group-name>-{runtime,success}.svg and, for every solver other than the optimal
 ///   one (CBS, see optimalSolver()), <name>-cost-ratio-<solver>.svg: for every map and topology
 ///   group the instances-solved-vs-time plot, the success rate vs. agents and the solver / CBS
 ///   sum-of-costs ratio on the instances both solved; each with a .pdf next to it when the
-///   converter is at hand (figures and palette: report_figures.hpp);
+///   converter is at hand (figures and palette: report_figures.hpp); rows of other
+///   representations than grids are figured per (problem, representation) instead, as
+///   figures/problem-<name>-<representation>-*.svg;
 /// - index.md and index.html: the sweep's settings (solvers and their parameters, time limits,
 ///   git revisions, hosts, seeds, edge checks, dates, instance counts: from the rows' provenance
 ///   columns), the summary as a table, and links to every figure and PDF.

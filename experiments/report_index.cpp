@@ -33,9 +33,10 @@ std::vector<Setting> settingsOf(const ReportIndex& index) {
   const ReportData& d = *index.data;
   const ReportSettings& st = d.settings;
   std::size_t solved = 0;
-  std::set<std::string> maps, units;
+  std::set<std::string> maps, units, roadmaps;
   std::set<int> resolutions, agents;
   for (const ReportRecord& r : d.records) {
+    if (!r.roadmap.empty()) roadmaps.insert(r.roadmap);
     solved += r.solved ? 1 : 0;
     maps.insert(r.map);
     units.insert(r.map + "/" + r.unit);
@@ -57,6 +58,7 @@ std::vector<Setting> settingsOf(const ReportIndex& index) {
   out.push_back({"instances", instances});
   out.push_back({"maps", std::to_string(maps.size()) + ": " + joined(maps)});
   out.push_back({"resolutions", joined(rs)});
+  if (!roadmaps.empty()) out.push_back({"roadmaps (not grids)", joined(roadmaps), true});
   out.push_back({"scenarios", std::to_string(units.size()) + " (over all maps)"});
   if (!agents.empty()) {
     out.push_back(

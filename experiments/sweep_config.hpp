@@ -85,6 +85,15 @@ struct ProblemEntry {
   std::optional<ProblemGenParams> generator;
 };
 
+struct SweepConfig;
+
+/// The spec of `problem`: its file parsed, or, for a generated problem, the problem generated
+/// (with every start and goal on the lattice of every lattice resolution of `config`) into
+/// `out_dir`/problems/<name>-<seed>.yaml and read back. Throws InputError / ParseError as the
+/// generator and parseProblemFile do.
+ProblemSpec loadSweepProblem(const SweepConfig& config, const ProblemEntry& problem,
+                             const std::string& out_dir);
+
 /// A parsed and checked sweep file. Every path is absolute or relative to the working directory.
 struct SweepConfig {
   std::string source;                    ///< the sweep file

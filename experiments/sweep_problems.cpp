@@ -4,8 +4,10 @@
 #include <limits>
 #include <map>
 #include <numeric>
+#include <system_error>
 
 #include "mrmp/envs/problem_file.hpp"
+#include "mrmp/envs/problem_generator.hpp"
 #include "mrmp/experiments/sweep_reader.hpp"
 
 namespace mrmp {
@@ -51,6 +53,28 @@ RoadmapSpec RoadmapVariant::apply(const RoadmapSpec& base) const {
   // The problem file's lines no longer hold these values: budget errors name the file only.
   out.lines = RoadmapSpecLines{};
   return out;
+}
+
+ProblemSpec loadSweepProblem(const SweepConfig& config, const ProblemEntry& problem,
+                             const std::string& out_dir) {
+  if (!problem.generator) return parseProblemFile(problem.file);
+  ProblemGenParams g = *problem.generator;
+  // Lattices need every start and goal on a lattice point of every resolution swept.
+  int common = 0;
+  for (const RoadmapVariant& v : config.roadmaps) {
+    if (v.kind == RoadmapKind::Lattice) common = std::gcd(common, v.resolution);
+  }
+  if (common > 0) {
+    g.roadmap = "lattice";
+    g.spacing = 1.0 / double(common);
+  }
+  const std::filesystem::path dir = std::filesystem::path(out_dir) / "problems";
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw InputError(dir.string() + ": cannot create folder (" + ec.message() + ")");
+  const std::string file = (dir / (g.name + ".yaml")).string();
+  saveGeneratedProblem(generateProblem(g, file), file);
+  return parseProblemFile(file);
 }
 
 namespace detail {

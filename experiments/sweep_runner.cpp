@@ -12,11 +12,8 @@
 #include <map>
 #include <memory>
 #include <new>
-#include <numeric>
 
 #include "mrmp/envs/movingai.hpp"
-#include "mrmp/envs/problem_file.hpp"
-#include "mrmp/envs/problem_generator.hpp"
 #include "mrmp/error.hpp"
 #include "mrmp/experiments/advice_data.hpp"
 #include "mrmp/experiments/child_process.hpp"
@@ -201,24 +198,7 @@ class SweepRun {
     entry = std::make_unique<SpecEntry>();
     const ProblemEntry& p = config_.problems[std::size_t(index)];
     try {
-      std::string file = p.file;
-      if (p.generator) {
-        ProblemGenParams g = *p.generator;
-        // Lattices need every start and goal on a lattice point of every resolution swept.
-        int common = 0;
-        for (const RoadmapVariant& v : config_.roadmaps) {
-          if (v.kind == RoadmapKind::Lattice) common = std::gcd(common, v.resolution);
-        }
-        if (common > 0) {
-          g.roadmap = "lattice";
-          g.spacing = 1.0 / double(common);
-        }
-        const fs::path dir = fs::path(options_.out_dir) / "problems";
-        fs::create_directories(dir);
-        file = (dir / (g.name + ".yaml")).string();
-        saveGeneratedProblem(generateProblem(g, file), file);
-      }
-      entry->spec = parseProblemFile(file);
+      entry->spec = loadSweepProblem(config_, p, options_.out_dir);
     } catch (const InputError& e) {
       entry->error = e.what();
     }
