@@ -24,6 +24,7 @@
 #include "mrmp/envs/problem_file.hpp"
 #include "mrmp/error.hpp"
 #include "mrmp/roadmaps/hybrid_grid_roadmap.hpp"
+#include "mrmp/svg_text.hpp"
 
 namespace mrmp::cli {
 namespace {
@@ -158,7 +159,7 @@ void writeHeatmap(const std::string& file, const Subject& s, const std::vector<d
   out << "<svg xmlns=\"http://www.w3.org/2000/svg\" shape-rendering=\"crispEdges\" width=\""
       << num(width * scale) << "\" height=\"" << num(height * scale) << "\" viewBox=\""
       << num(s.min_x) << ' ' << num(s.min_y) << ' ' << num(width) << ' ' << num(height) << "\">\n"
-      << "<title>" << s.name << ": betweenness centrality (blue low, red high)</title>\n"
+      << "<title>" << xmlEscape(s.name) << ": betweenness centrality (blue low, red high)</title>\n"
       << "<rect x=\"" << num(s.min_x) << "\" y=\"" << num(s.min_y) << "\" width=\"" << num(width)
       << "\" height=\"" << num(height) << "\" fill=\"#ffffff\"/>\n";
   if (s.map) {

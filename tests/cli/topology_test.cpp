@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -95,6 +96,20 @@ TEST_F(TopologyCli, HeatmapAtAnyResolution) {
     EXPECT_NE(svg.find("fill=\"#000000\""), std::string::npos) << "obstacles black";
     EXPECT_NE(svg.find("viewBox=\"0 0 5 5\""), std::string::npos) << svg.substr(0, 300);
   }
+}
+
+TEST_F(TopologyCli, HeatmapTitleEscapesTheMapName) {
+  const std::string map = path("a&b<c>.map");
+  {
+    std::ofstream out(map);
+    out << slurp((testing::dataDir() / "blocked.map").string());
+  }
+  const std::string file = path("named.svg");
+  ASSERT_EQ(run("topology --map '" + map + "' --image '" + file + "'"), 0) << err();
+  const std::string svg = slurp(file);
+  EXPECT_NE(svg.find("<title>a&amp;b&lt;c&gt;: betweenness"), std::string::npos)
+      << svg.substr(0, 400);
+  EXPECT_EQ(svg.find("a&b"), std::string::npos);
 }
 
 TEST_F(TopologyCli, ProblemFileUsesTheFirstRobotTypesRoadmap) {
