@@ -121,6 +121,40 @@ void BM_LowLevelWaiting(benchmark::State& state) {
   }
   state.counters["expanded"] = double(expanded) / double(std::max<std::uint64_t>(searches, 1));
 }
+// Whole solves of PBS (range(0) = 0) and PP (1) with space-time A* (range(1) = 0) or SIPP (1)
+// at resolution range(2), on a random 32 x 32 map with 10 % obstacles: what decides the default
+// low level of the priority solvers.
+void BM_PrioritySolverLowLevel(benchmark::State& state) {
+  const mrmp::GridMap map = randomMap(32, 10);
+  mrmp::GridSettings settings;
+  settings.resolution = int(state.range(2));
+  auto setting = mrmp::buildGridSetting(map, settings);
+  const int n = settings.resolution == 1 ? 32 : settings.resolution == 2 ? 20 : 12;
+  std::vector<mrmp::Problem> problems;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    const auto scen = mrmp::generateScenario(map, "m.map", n, seed);
+    problems.push_back(mrmp::buildGridProblem(setting, scen, n));
+  }
+  auto solver = mrmp::makeSolver(state.range(0) ? "pp" : "pbs",
+                                 {{"low_level", state.range(1) ? "sipp" : "astar"}});
+  double expanded = 0, solved = 0, runs = 0;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const mrmp::Problem& p = problems[i++ % problems.size()];
+    const mrmp::Termination term = mrmp::Termination::after(30);
+    const mrmp::SolveResult r = solver->solve({p.instance, *p.conflicts, term, nullptr});
+    expanded += double(r.stats.ll_expanded);
+    solved += r.solved() ? 1 : 0;
+    ++runs;
+  }
+  state.counters["ll_expanded"] = expanded / std::max(runs, 1.0);
+  state.counters["solved"] = solved / std::max(runs, 1.0);
+}
+BENCHMARK(BM_PrioritySolverLowLevel)
+    ->ArgNames({"pp", "sipp", "r"})
+    ->ArgsProduct({{0, 1}, {0, 1}, {1, 2, 4}})
+    ->Unit(benchmark::kMillisecond);
+
 BENCHMARK(BM_LowLevelWaiting)
     ->ArgNames({"sipp", "r", "cat"})
     ->ArgsProduct({{0, 1}, {1, 4}, {0, 1}})

@@ -8,7 +8,11 @@
 ///
 /// Guarantees: returned solutions are conflict-free; neither optimal nor complete.
 ///
-/// Low level: "low_level" = astar (default) or sipp (solvers/sipp.hpp: the same path costs).
+/// Low level: "low_level" = sipp (default) or astar. Both give paths of the same optimal cost;
+/// SIPP (solvers/sipp.hpp) was chosen by measurement (benchmarks/micro.cpp,
+/// BM_PrioritySolverLowLevel: whole solves, CPU time, random 32 x 32 map, 10 % obstacles, 32 / 20
+/// / 12 agents): r = 1: 1.24x slower, r = 2: 1.21x faster, r = 4: 3.9x faster than
+/// space-time A*. Ties between equal-cost paths are broken differently, so solutions may differ.
 ///
 /// Status: `solved`; `infeasible` only when a goal is unreachable from its start (a proof);
 /// `exhausted` when the depth-first search has backtracked out of every branch (a solution may
@@ -24,7 +28,7 @@ class PbsSolver : public Solver {
  public:
   /// Parameters of PBS.
   struct Params {
-    LowLevelParams low_level;     ///< "ll_max_expansions", "low_level" (astar | sipp)
+    LowLevelParams low_level{0, LowLevelKind::Sipp};  ///< "ll_max_expansions", "low_level"
     bool avoidance_table = true;  ///< "ll_cat": low-level ties by conflicts with lower agents
     static Params fromList(const ParamList& list);
     ParamList toList() const;

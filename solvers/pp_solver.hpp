@@ -9,7 +9,11 @@
 ///
 /// Guarantees: returned solutions are conflict-free; neither optimal nor complete.
 ///
-/// Low level: "low_level" = astar (default) or sipp (solvers/sipp.hpp: the same path costs).
+/// Low level: "low_level" = sipp (default) or astar. Both give paths of the same optimal cost;
+/// SIPP (solvers/sipp.hpp) was chosen by measurement (benchmarks/micro.cpp,
+/// BM_PrioritySolverLowLevel: whole solves, CPU time, random 32 x 32 map, 10 % obstacles, 32 / 20
+/// / 12 agents): r = 1: 1.15x slower, r = 2: 1.33x faster, r = 4: 1.9x faster than
+/// space-time A*. Ties between equal-cost paths are broken differently, so solutions may differ.
 ///
 /// Status: `solved`; `infeasible` only when a goal is unreachable from its start (a proof);
 /// `exhausted` when the first order and every restart failed (a solution may still exist:
@@ -27,7 +31,7 @@ class PpSolver : public Solver {
  public:
   /// Parameters of prioritized planning.
   struct Params {
-    LowLevelParams low_level;    ///< "ll_max_expansions", "low_level" (astar | sipp)
+    LowLevelParams low_level{0, LowLevelKind::Sipp};  ///< "ll_max_expansions", "low_level"
     std::uint64_t restarts = 0;  ///< "restarts": random orders tried after the first fails
     std::uint64_t seed = 1;      ///< "seed" of the order shuffles
     static Params fromList(const ParamList& list);

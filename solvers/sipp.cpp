@@ -32,26 +32,30 @@ std::uint32_t saturate(std::uint64_t c) noexcept {
 }  // namespace
 
 void Sipp::indexTable(const ConstraintTable& table) {
-  timed_.clear();
+  // Per kind|id a list of times, built in one pass (no sort of the whole table: most of its
+  // entries are never looked at); a list is sorted when its vertex or edge is first needed.
+  timed_head_.clear();
+  links_.clear();
   permanent_.clear();
   table.forEachEntry([&](ConstraintTable::EntryKind kind, std::uint32_t id, Timestep t, bool perm) {
     const std::uint32_t k = entryKey(kind, id);
     if (perm) {
       permanent_.insert(k, std::uint32_t(t));
-    } else {
-      timed_.push_back((std::uint64_t(k) << 32) | std::uint32_t(t));
+      return;
     }
+    const auto index = std::uint32_t(links_.size());
+    auto [head, added] = timed_head_.insert(k, index);
+    links_.push_back(Link{t, added ? kNone : *head});
+    *head = index;
   });
-  std::sort(timed_.begin(), timed_.end());
 }
 
-std::pair<const std::uint64_t*, const std::uint64_t*> Sipp::timedOf(std::uint32_t key) const {
-  const std::uint64_t lo = std::uint64_t(key) << 32;
-  const std::uint64_t* first = std::lower_bound(timed_.data(), timed_.data() + timed_.size(), lo);
-  const std::uint64_t* last = first;
-  const std::uint64_t* end = timed_.data() + timed_.size();
-  while (last != end && (*last >> 32) == key) ++last;
-  return {first, last};
+void Sipp::timedOf(std::uint32_t key, std::vector<Timestep>& out) const {
+  out.clear();
+  if (const std::uint32_t* head = timed_head_.find(key)) {
+    for (std::uint32_t i = *head; i != kNone; i = links_[i].next) out.push_back(links_[i].t);
+    std::sort(out.begin(), out.end());
+  }
 }
 
 Timestep Sipp::permanentFrom(std::uint32_t key) const {
@@ -64,8 +68,12 @@ Sipp::Span Sipp::intervalsOf(VertexId v) {
   auto [slot, added] = span_of_.insert(v, std::uint32_t(spans_.size()));
   if (!added) return spans_[*slot];
   using Kind = ConstraintTable::EntryKind;
-  const auto [tv, tv_end] = timedOf(entryKey(Kind::Vertex, v));
-  const auto [tw, tw_end] = timedOf(entryKey(Kind::Wait, v));
+  timedOf(entryKey(Kind::Vertex, v), vertex_times_);
+  timedOf(entryKey(Kind::Wait, v), wait_times_);
+  const Timestep* iv = vertex_times_.data();
+  const Timestep* const tv_end = iv + vertex_times_.size();
+  const Timestep* iw = wait_times_.data();
+  const Timestep* const tw_end = iw + wait_times_.size();
   const long long pv = permanentFrom(entryKey(Kind::Vertex, v));
   const long long pw = permanentFrom(entryKey(Kind::Wait, v));
   const long long unbounded = kUnbounded;
@@ -75,9 +83,7 @@ Sipp::Span Sipp::intervalsOf(VertexId v) {
   };
 
   // Safe intervals: vertex entries cut times out, wait entries split between t and t + 1.
-  const std::uint64_t* iv = tv;
-  const std::uint64_t* iw = tw;
-  auto time = [](const std::uint64_t* p) { return (long long)std::uint32_t(*p); };
+  auto time = [](const Timestep* p) { return (long long)*p; };
   long long cur = 0;
   while (cur < pv) {
     while (iv != tv_end && time(iv) < cur) ++iv;
@@ -138,15 +144,15 @@ Sipp::Span Sipp::intervalsOf(VertexId v) {
   return span;
 }
 
-Timestep Sipp::earliestDeparture(EdgeId e, Timestep from, Timestep to) const {
+Timestep Sipp::earliestDeparture(EdgeId e, Timestep from, Timestep to) {
   if (from > to) return kNever;
   if (!table_->edgeForbidden(e, from)) return from;
   const std::uint32_t key = entryKey(ConstraintTable::EntryKind::Edge, e);
   const Timestep perm = permanentFrom(key);
-  auto [it, end] = timedOf(key);
-  it = std::lower_bound(it, end, (std::uint64_t(key) << 32) | std::uint32_t(from));
+  timedOf(key, edge_times_);
+  auto it = std::lower_bound(edge_times_.begin(), edge_times_.end(), from);
   Timestep t = from;
-  while (t < perm && it != end && Timestep(std::uint32_t(*it)) == t) {
+  while (t < perm && it != edge_times_.end() && *it == t) {
     ++t;
     ++it;
   }

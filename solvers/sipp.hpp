@@ -92,18 +92,24 @@ class Sipp {
   };
 
   void indexTable(const ConstraintTable& table);
-  std::pair<const std::uint64_t*, const std::uint64_t*> timedOf(std::uint32_t key) const;
+  void timedOf(std::uint32_t key, std::vector<Timestep>& out) const;
   Timestep permanentFrom(std::uint32_t key) const;
   Span intervalsOf(VertexId v);
-  Timestep earliestDeparture(EdgeId e, Timestep from, Timestep to) const;
+  Timestep earliestDeparture(EdgeId e, Timestep from, Timestep to);
 
   LowLevelParams params_;
   const ConstraintTable* table_ = nullptr;
   const ConflictAvoidanceTable* avoid_ = nullptr;
-  Timestep horizon_ = 0;              // from here on nothing depends on time
-  std::vector<std::uint64_t> timed_;  // (kind|id) << 32 | time, sorted
-  detail::FlatMap64 permanent_;       // kind|id -> first time
-  detail::FlatMap64 span_of_;         // vertex -> index into spans_
+  Timestep horizon_ = 0;  // from here on nothing depends on time
+  struct Link {
+    Timestep t;
+    std::uint32_t next;
+  };
+  detail::FlatMap64 timed_head_;  // kind|id -> its latest entry in links_
+  std::vector<Link> links_;       // the table's timed entries, one list per kind|id
+  std::vector<Timestep> vertex_times_, wait_times_, edge_times_;
+  detail::FlatMap64 permanent_;  // kind|id -> first time
+  detail::FlatMap64 span_of_;    // vertex -> index into spans_
   std::vector<Span> spans_;
   std::vector<Interval> intervals_;
   std::vector<std::uint32_t> best_;  // interval -> its current node

@@ -117,6 +117,13 @@ TEST(LowLevel, ParameterIsCheckedAndRecorded) {
               params.end())
         << solver;
   }
+  // PBS and PP run SIPP by default (chosen by measurement) and record it.
+  for (const std::string& solver : {"pbs", "pp"}) {
+    const ParamList params = makeSolver(solver)->params();
+    EXPECT_NE(std::find(params.begin(), params.end(), ParamList::value_type("low_level", "sipp")),
+              params.end())
+        << solver;
+  }
   // CBS and CBSw/P keep the study's A* by default, and the parameter text they always had.
   for (const std::string& solver : {"cbs", "cbswp"}) {
     const ParamList params = makeSolver(solver)->params();
