@@ -183,6 +183,30 @@ TEST_F(ExperimentProblemsTest, GridSweepsResumeIntoResultsFilesOfTheOlderColumns
       << err();
 }
 
+TEST_F(ExperimentProblemsTest, ARepresentationThatCannotBeBuiltGivesErrorRows) {
+  write("sweep.yaml", "problems: [" + kProblem +
+                          "]\nroadmaps: [{kind: prm, vertices: 10000000, k: 1000}, "
+                          "{kind: lattice, resolution: 1}]\n"
+                          "solvers: [cbs]\nagents: {start: 1, step: 1, max: 2}\ntime_limit: 20\n");
+  ASSERT_EQ(run("experiment '" + path("sweep.yaml") + "' --jobs 2 --out '" + path("out") + "'"), 0)
+      << err();
+  // The budget stops the PRM before it is built: one error row ends its series, the lattice's
+  // runs on.
+  EXPECT_NE(err().find("1 agents: error: " + kProblem +
+                       ": roadmap.vertices 10,000,000 with k "
+                       "1000 give about"),
+            std::string::npos)
+      << err();
+  EXPECT_NE(out().find("1 conflict tables built"), std::string::npos) << out();
+  std::map<std::string, std::string> statuses;
+  for (const auto& fields : readCsv(path("out/results.csv")).rows) {
+    const ResultRow r = rowFromFields(fields);
+    statuses[r.roadmap + " " + std::to_string(r.agents)] = r.status;
+  }
+  EXPECT_EQ(statuses, (std::map<std::string, std::string>{
+                          {"prm 1", "error"}, {"lattice 1", "solved"}, {"lattice 2", "solved"}}));
+}
+
 TEST_F(ExperimentProblemsTest, ThePrmDensityPresetParses) {
   const std::string preset =
       (std::filesystem::path(MRMP_SOURCE_DIR) / "experiments/presets/prm-density.yaml").string();
