@@ -129,8 +129,12 @@ VariableLookup environmentVariables();
 /// parameter must exist, every scenario file must parse and name its map in every line
 /// (checkScenarioMap), and the name (`name:` or the file's stem) must be usable as a folder name:
 /// letters, digits, '-', '_', '.', not starting with '.' or '-' (no '/', "..", absolute paths).
-/// Throws ParseError naming the file, line and key for any unknown key, missing key or bad value
-/// (the scenario file and its line for a bad scenario).
+/// Robot problems (`problems:`, files parsed up front) run on the `roadmaps:` of kind prm,
+/// prm_star and lattice; grid entries of `roadmaps:` are the maps' resolutions. Throws
+/// ParseError naming the file, line and key for any unknown key, missing key or bad value (the
+/// scenario file and its line for a bad scenario, the problem file and its line for a bad
+/// problem), and for bad combinations: grid roadmaps without maps, other kinds without problems,
+/// lattices for SE(2) problems, `auto` with problems.
 SweepConfig parseSweepConfig(const std::string& yaml, const std::string& source,
                              const std::string& base_dir, const VariableLookup& variables);
 
