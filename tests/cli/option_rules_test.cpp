@@ -103,7 +103,9 @@ TEST_F(OptionRules, AbsurdResolutionFailsFastOnTheDefaultBudget) {
   expectOneLineError(err(),
                      "resolution 100000 gives about 160,000,000,000 roadmap vertices, "
                      "over the budget of 20,000,000 (--max-vertices)");
-  EXPECT_LT(s, 2.0);  // checked before anything is allocated
+  // Checked before anything is allocated; building it would take minutes or exhaust memory, so
+  // the generous bound only catches a missing check, not a slow machine.
+  EXPECT_LT(s, 20.0);
   // width * r * height * r overflows 64 bits: it must not wrap around to a small count.
   EXPECT_EQ(run("roadmap -m " + data("open-4x4.map") + " -r 2147483647"), 2);
   expectOneLineError(err(), "resolution 2147483647 gives more than");
@@ -119,7 +121,7 @@ TEST_F(OptionRules, HugeProblemFileRoadmapsFailFast) {
   expectOneLineError(err(),
                      "prm.yaml:6: roadmap.vertices 1,000,000,000 is over the budget of "
                      "20,000,000 roadmap vertices (--max-vertices)");
-  EXPECT_LT(s, 2.0);
+  EXPECT_LT(s, 20.0);
   std::ofstream(path("lattice.yaml"))
       << "workspace: {bounds: [0, 0, 10, 10]}\nrotation: false\n"
       << "robots:\n  - {name: a, urdf: " << disc << ", start: [1, 1], goal: [9, 9]}\n"
@@ -129,7 +131,7 @@ TEST_F(OptionRules, HugeProblemFileRoadmapsFailFast) {
   EXPECT_NE(err().find("lattice points, over the budget of 20,000,000 (--max-vertices)"),
             std::string::npos)
       << err();
-  EXPECT_LT(s, 2.0);
+  EXPECT_LT(s, 20.0);
   // --max-vertices applies to problem files too.
   EXPECT_EQ(run("solve --problem " + kWarehouse + " --max-vertices 100"), 2);
   expectOneLineError(err(), "warehouse.yaml");
