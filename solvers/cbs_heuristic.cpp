@@ -1,7 +1,10 @@
 #include "mrmp/solvers/cbs_heuristic.hpp"
 
 #include <algorithm>
+#include <limits>
+#include <queue>
 
+#include "mrmp/constraint.hpp"
 #include "mrmp/error.hpp"
 #include "mrmp/solvers/detail/flat_hash.hpp"
 
@@ -15,15 +18,18 @@ const char* toString(CbsHeuristic h) noexcept {
       return "cg";
     case CbsHeuristic::Dg:
       return "dg";
+    case CbsHeuristic::Wdg:
+      return "wdg";
   }
   return "none";
 }
 
 CbsHeuristic parseCbsHeuristic(const std::string& key, const std::string& value) {
-  for (const CbsHeuristic h : {CbsHeuristic::None, CbsHeuristic::Cg, CbsHeuristic::Dg}) {
+  for (const CbsHeuristic h :
+       {CbsHeuristic::None, CbsHeuristic::Cg, CbsHeuristic::Dg, CbsHeuristic::Wdg}) {
     if (value == toString(h)) return h;
   }
-  throw InputError("parameter '" + key + "': expected none, cg or dg, got '" + value + "'");
+  throw InputError("parameter '" + key + "': expected none, cg, dg or wdg, got '" + value + "'");
 }
 
 namespace detail {
@@ -99,7 +105,137 @@ struct UnitSteps {
   }
 };
 
+// The exact minimum weighted vertex cover of one component: vertices 0..m-1 in search order,
+// w[u][v] the edge weights (0: no edge). Decrements `budget` per step; false when it ran out.
+class ExactWvc {
+ public:
+  ExactWvc(const std::vector<std::vector<long long>>& w, std::uint64_t& budget)
+      : w_(w), budget_(budget), x_(w.size(), 0) {
+    for (const auto& row : w_) top_.push_back(*std::max_element(row.begin(), row.end()));
+  }
+  bool run(long long& best) {
+    best_ = std::numeric_limits<long long>::max();
+    if (!search(0, 0)) return false;
+    best = best_;
+    return true;
+  }
+
+ private:
+  // The least value vertex v needs given vertices 0..i-1.
+  long long low(std::size_t v, std::size_t i) const {
+    long long lo = 0;
+    for (std::size_t u = 0; u < i; ++u) lo = std::max(lo, w_[u][v] - x_[u]);
+    return lo;
+  }
+  bool search(std::size_t i, long long sum) {
+    if (budget_ == 0) return false;
+    --budget_;
+    if (i == x_.size()) {
+      best_ = std::min(best_, sum);
+      return true;
+    }
+    long long rest = 0;  // each later vertex needs at least its low() already
+    for (std::size_t v = i + 1; v < x_.size(); ++v) rest += low(v, i);
+    // Above its heaviest edge a value helps no edge.
+    for (long long x = low(i, i); x <= top_[i]; ++x) {
+      if (sum + x + rest >= best_) break;
+      x_[i] = x;
+      if (!search(i + 1, sum + x)) return false;
+    }
+    x_[i] = 0;
+    return true;
+  }
+
+  const std::vector<std::vector<long long>>& w_;
+  std::uint64_t& budget_;
+  std::vector<long long> x_, top_;
+  long long best_ = 0;
+};
+
 }  // namespace
+
+long long minimumWeightedVertexCover(
+    const std::vector<std::tuple<AgentId, AgentId, long long>>& edges, std::uint64_t budget) {
+  // Vertices renumbered, parallel edges merged (the larger weight binds).
+  std::map<AgentId, std::uint32_t> index;
+  for (const auto& [u, v, w] : edges) {
+    if (w <= 0 || u == v) continue;
+    index.emplace(u, std::uint32_t(index.size()));
+    index.emplace(v, std::uint32_t(index.size()));
+  }
+  const std::size_t n = index.size();
+  std::vector<std::map<std::uint32_t, long long>> adj(n);
+  for (const auto& [u, v, w] : edges) {
+    if (w <= 0 || u == v) continue;
+    const std::uint32_t i = index[u], j = index[v];
+    adj[i][j] = std::max(adj[i][j], w);
+    adj[j][i] = adj[i][j];
+  }
+  long long total = 0;
+  std::vector<char> seen(n, 0);
+  for (std::uint32_t s = 0; s < n; ++s) {
+    if (seen[s]) continue;
+    // The component of s, breadth first from its vertex of highest degree.
+    std::vector<std::uint32_t> comp{s};
+    seen[s] = 1;
+    for (std::size_t k = 0; k < comp.size(); ++k) {
+      for (const auto& [j, w] : adj[comp[k]]) {
+        if (!seen[j]) {
+          seen[j] = 1;
+          comp.push_back(j);
+        }
+      }
+    }
+    const std::uint32_t root = *std::max_element(
+        comp.begin(), comp.end(),
+        [&](std::uint32_t x, std::uint32_t y) { return adj[x].size() < adj[y].size(); });
+    std::vector<std::uint32_t> order{root};
+    std::vector<char> placed(n, 0);
+    placed[root] = 1;
+    for (std::size_t k = 0; k < order.size(); ++k) {
+      for (const auto& [j, w] : adj[order[k]]) {
+        if (!placed[j]) {
+          placed[j] = 1;
+          order.push_back(j);
+        }
+      }
+    }
+    std::vector<std::uint32_t> local(n, 0);
+    for (std::uint32_t k = 0; k < order.size(); ++k) local[order[k]] = k;
+    std::vector<std::tuple<long long, std::uint32_t, std::uint32_t>> comp_edges;
+    std::vector<std::pair<AgentId, AgentId>> plain;
+    for (const std::uint32_t i : order) {
+      for (const auto& [j, w] : adj[i]) {
+        if (local[i] < local[j]) {
+          comp_edges.emplace_back(w, local[i], local[j]);
+          plain.emplace_back(local[i], local[j]);
+        }
+      }
+    }
+    if (order.size() <= kWvcExactVertices) {
+      std::vector<std::vector<long long>> w(order.size(), std::vector<long long>(order.size(), 0));
+      for (const auto& [wt, i, j] : comp_edges) w[i][j] = w[j][i] = wt;
+      std::uint64_t steps = budget;
+      long long best = 0;
+      if (ExactWvc(w, steps).run(best)) {
+        total += best;
+        continue;
+      }
+    }
+    // Lower bounds: a matching's weights (disjoint edges need their own x), greedily heaviest
+    // first, and the unweighted cover (every weight is at least 1).
+    std::sort(comp_edges.rbegin(), comp_edges.rend());
+    std::vector<char> matched(order.size(), 0);
+    long long matching = 0;
+    for (const auto& [wt, i, j] : comp_edges) {
+      if (matched[i] || matched[j]) continue;
+      matched[i] = matched[j] = 1;
+      matching += wt;
+    }
+    total += std::max(matching, minimumVertexCover(plain, budget));
+  }
+  return total;
+}
 
 long long minimumVertexCover(const std::vector<std::pair<AgentId, AgentId>>& edges,
                              std::uint64_t budget) {
@@ -185,12 +321,14 @@ bool mddsAlwaysConflict(PlaceCollisions& collisions, const Roadmap& roadmap_a, A
 }
 
 CbsReasoner::CbsReasoner(const Instance& instance, const ConflictChecker& checker,
-                         std::function<const DistanceTable&(AgentId)> distances, TableFiller fill)
+                         std::function<const DistanceTable&(AgentId)> distances, TableFiller fill,
+                         Planner plan)
     : instance_(instance),
       checker_(checker),
       distances_(std::move(distances)),
       fill_(std::move(fill)),
-      collisions_(checker) {}
+      collisions_(checker),
+      plan_(std::move(plan)) {}
 
 const Mdd& CbsReasoner::mdd(AgentId a, std::uint32_t cnode, Timestep cost) {
   auto& slot = mdds_[(std::uint64_t(a) << 32) | cnode];
@@ -211,6 +349,7 @@ void CbsReasoner::startNode() {
     mdd_size_ = 0;
   }
   if (dependent_.size() > (std::size_t(1) << 20)) dependent_.clear();
+  if (weights_.size() > (std::size_t(1) << 20)) weights_.clear();
   if (collisions_.size() > (std::size_t(1) << 24)) collisions_.clear();
 }
 
@@ -222,11 +361,110 @@ Cardinality CbsReasoner::classify(const Conflict& c, const Mdd& ma, const Mdd& m
   return ca || cb ? Cardinality::SemiCardinal : Cardinality::NonCardinal;
 }
 
+long long CbsReasoner::pairWeight(AgentId a, std::uint32_t na, AgentId b, std::uint32_t nb) {
+  auto [slot, added] = weights_.emplace(std::make_tuple(a, na, b, nb), 1);
+  if (!added || !plan_) return slot->second;
+  // A two-agent CBS under both agents' constraints at na and nb: best first by cost, then the
+  // newest node; each node adds one constraint over its parent.
+  struct PairNode {
+    std::uint32_t parent;
+    Constraint constraint;
+    Path path[2];
+    long long cost;
+  };
+  const AgentId agent[2] = {a, b};
+  const std::uint32_t cnode[2] = {na, nb};
+  constexpr auto kRoot = std::uint32_t(-1);
+  std::vector<PairNode> nodes;
+  auto plan = [&](int k, std::uint32_t parent, const Constraint* extra) {
+    const AgentId x = agent[k];
+    table_.reset(instance_.agents[x].goal);
+    fill_(x, cnode[k], table_);
+    if (extra) table_.add(*extra, instance_.roadmap(x));
+    for (std::uint32_t i = parent; i != kRoot && i != 0; i = nodes[i].parent) {
+      if (nodes[i].constraint.agent == x) table_.add(nodes[i].constraint, instance_.roadmap(x));
+    }
+    return plan_(x, table_);
+  };
+  auto firstConflict = [&](const Path& pa, const Path& pb, Conflict& out) {
+    PathCursor ca(instance_.roadmap(a), pa), cb(instance_.roadmap(b), pb);
+    const Timestep horizon = std::max(endTime(pa), endTime(pb));
+    for (Timestep t = 0; t <= horizon; ++t) {
+      const Place x = ca.stateAt(t), y = cb.stateAt(t);
+      if (collisions_.collide(a, x, b, y, false)) {
+        out = Conflict{ConflictKind::Vertex, t, a, b, x, y};
+        return true;
+      }
+      if (t == horizon) break;
+      const Place mx = ca.motionAt(t), my = cb.motionAt(t);
+      if (collisions_.collide(a, mx, b, my, true)) {
+        out = Conflict{ConflictKind::Motion, t, a, b, mx, my};
+        return true;
+      }
+    }
+    return false;
+  };
+  LowLevelResult ra = plan(0, kRoot, nullptr), rb = plan(1, kRoot, nullptr);
+  if (ra.status != LowLevelStatus::Found || rb.status != LowLevelStatus::Found) return 1;
+  const long long base = arrivalTime(ra.path) + arrivalTime(rb.path);
+  nodes.push_back(PairNode{kRoot, Constraint{}, {std::move(ra.path), std::move(rb.path)}, base});
+  using Entry = std::pair<long long, std::int64_t>;  // cost, -id: least cost, then newest
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+  open.push({base, 0});
+  long long weight = 1;  // the open list ran empty: no solution below the node at all
+  for (std::uint64_t expanded = 0; !open.empty(); ++expanded) {
+    const auto [cost, minus_id] = open.top();
+    if (expanded == kPairNodeBudget) {  // every solution of the pair costs at least `cost`
+      weight = std::max<long long>(1, cost - base);
+      break;
+    }
+    open.pop();
+    const auto id = std::uint32_t(-minus_id);
+    Conflict c;
+    if (!firstConflict(nodes[id].path[0], nodes[id].path[1], c)) {
+      weight = std::max<long long>(1, cost - base);
+      break;
+    }
+    const bool motion = c.kind == ConflictKind::Motion;
+    for (int k = 0; k < 2; ++k) {
+      const Constraint con = constraintFor(agent[k], k == 0 ? c.place_a : c.place_b, motion, c.t,
+                                           instance_.roadmap(agent[k]));
+      LowLevelResult r = plan(k, id, &con);
+      if (r.status == LowLevelStatus::NoPath) continue;
+      if (r.status != LowLevelStatus::Found) return slot->second = 1;  // cut: no bound
+      PairNode child{id, con, {nodes[id].path[0], nodes[id].path[1]}, 0};
+      child.path[k] = std::move(r.path);
+      child.cost = arrivalTime(child.path[0]) + arrivalTime(child.path[1]);
+      nodes.push_back(std::move(child));
+      open.push({nodes.back().cost, -std::int64_t(nodes.size() - 1)});
+    }
+  }
+  return slot->second = weight;
+}
+
 long long CbsReasoner::heuristic(CbsHeuristic kind, const std::vector<Conflict>& conflicts,
                                  const std::vector<Cardinality>& classes,
                                  const std::function<std::uint32_t(AgentId)>& cnode,
                                  const std::function<Timestep(AgentId)>& cost) {
   if (kind == CbsHeuristic::None) return 0;
+  if (kind == CbsHeuristic::Wdg) {
+    std::vector<std::tuple<AgentId, AgentId, long long>> weighted;
+    for (std::size_t i = 0; i < conflicts.size(); ++i) {
+      const Conflict& c = conflicts[i];
+      const std::uint32_t na = cnode(c.a), nb = cnode(c.b);
+      if (classes[i] != Cardinality::Cardinal) {
+        auto [it, added] = dependent_.emplace(std::make_tuple(c.a, na, c.b, nb), false);
+        if (added) {
+          it->second =
+              mddsAlwaysConflict(collisions_, instance_.roadmap(c.a), c.a, mdd(c.a, na, cost(c.a)),
+                                 instance_.roadmap(c.b), c.b, mdd(c.b, nb, cost(c.b)));
+        }
+        if (!it->second) continue;
+      }
+      weighted.emplace_back(c.a, c.b, pairWeight(c.a, na, c.b, nb));
+    }
+    return minimumWeightedVertexCover(weighted);
+  }
   std::vector<std::pair<AgentId, AgentId>> edges;
   for (std::size_t i = 0; i < conflicts.size(); ++i) {
     const Conflict& c = conflicts[i];

@@ -5,7 +5,20 @@
 /// Boyarski et al., "ICBS: Improved Conflict-Based Search Algorithm for Multi-Agent
 /// Pathfinding", IJCAI 2015 (cardinal conflicts); Felner et al., "Adding Heuristics to
 /// Conflict-Based Search for Multi-Agent Path Finding", ICAPS 2018 (CG); Li et al., "Improved
-/// Heuristics for Multi-Agent Path Finding with Conflict-Based Search", IJCAI 2019 (DG).
+/// Heuristics for Multi-Agent Path Finding with Conflict-Based Search", IJCAI 2019 (DG, WDG).
+///
+/// WDG: each edge (a, b) of the dependency graph weighs the least rise of cost(a) + cost(b)
+/// that makes the two agents' paths conflict-free under both agents' constraints of the node,
+/// found by a two-agent CBS (best first on cost(a) + cost(b), splitting on their first conflict
+/// as CbsSolver does, the low level of the search). Every solution below the node has a and b
+/// conflict-free and meeting at least these constraints, so each weight is a lower bound; when
+/// the two-agent search runs out of its node budget, the weight is the least cost of its open
+/// nodes less the pair's cost (a lower bound, as every solution of the pair lies below one of
+/// them), at least 1 (dependent agents); when a low-level search of it was cut or stopped, 1.
+/// h is then the minimum edge-weighted vertex cover (integers x_a >= 0 with x_a + x_b >= w_ab,
+/// least sum): any solution below the node raises each agent's cost by some x_a meeting these
+/// inequalities. It is exact per connected component of up to kWvcExactVertices agents, and a
+/// lower bound (the larger of a weighted matching and the unweighted cover) otherwise.
 
 #include <cstdint>
 #include <functional>
@@ -24,6 +37,7 @@
 #include "mrmp/solvers/detail/flat_hash.hpp"
 #include "mrmp/solvers/distance_table.hpp"
 #include "mrmp/solvers/mdd.hpp"
+#include "mrmp/solvers/space_time_astar.hpp"
 
 namespace mrmp {
 
@@ -33,9 +47,10 @@ enum class CbsHeuristic : std::uint8_t {
   None,  ///< h = 0
   Cg,    ///< minimum vertex cover of the cardinal-conflict graph (Felner et al. 2018)
   Dg,    ///< minimum vertex cover of the pairwise dependency graph (Li et al. 2019)
+  Wdg,   ///< minimum weighted vertex cover of the weighted dependency graph (Li et al. 2019)
 };
 
-/// The parameter text of a heuristic ("none", "cg", "dg").
+/// The parameter text of a heuristic ("none", "cg", "dg", "wdg").
 const char* toString(CbsHeuristic h) noexcept;
 /// Reads a heuristic name; throws InputError naming `key` for an unknown one.
 CbsHeuristic parseCbsHeuristic(const std::string& key, const std::string& value);
@@ -54,6 +69,18 @@ enum class Cardinality : std::uint8_t {
 /// necessary (still a lower bound).
 long long minimumVertexCover(const std::vector<std::pair<AgentId, AgentId>>& edges,
                              std::uint64_t budget = 1u << 16);
+
+/// Components of at most this many vertices get an exact weighted vertex cover.
+constexpr std::size_t kWvcExactVertices = 12;
+
+/// A lower bound on the minimum edge-weighted vertex cover of `edges` ((u, v), w_uv >= 0): the
+/// least sum of integers x >= 0 with x_u + x_v >= w_uv for every edge. Exact for connected
+/// components of at most kWvcExactVertices vertices when `budget` search steps per component
+/// suffice; otherwise that component counts the larger of a greedy weighted matching and the
+/// unweighted minimum vertex cover of its positive edges (both lower bounds).
+long long minimumWeightedVertexCover(
+    const std::vector<std::tuple<AgentId, AgentId, long long>>& edges,
+    std::uint64_t budget = 1u << 16);
 
 /// Which places of two agents collide, from ConflictChecker::conflictingStates / Motions,
 /// remembered per pair of robot types (ConflictChecker::robotType) so that the checker is asked
@@ -91,10 +118,18 @@ class CbsReasoner {
  public:
   /// Fills `table` (reset to agent's goal) with the agent's constraints of a constraint node.
   using TableFiller = std::function<void(AgentId, std::uint32_t, ConstraintTable&)>;
+  /// The low level: an optimal path of an agent under a table reset to its goal.
+  using Planner = std::function<LowLevelResult(AgentId, const ConstraintTable&)>;
 
-  /// A reasoner for `instance`, with each agent's distance table given by `distances`.
+  /// High-level nodes a two-agent CBS of the WDG may expand per pair.
+  static constexpr std::uint64_t kPairNodeBudget = 64;
+
+  /// A reasoner for `instance`, with each agent's distance table given by `distances`;
+  /// `plan` (needed by CbsHeuristic::Wdg only; without it every WDG weight is 1) runs the low
+  /// level.
   CbsReasoner(const Instance& instance, const ConflictChecker& checker,
-              std::function<const DistanceTable&(AgentId)> distances, TableFiller fill);
+              std::function<const DistanceTable&(AgentId)> distances, TableFiller fill,
+              Planner plan = {});
 
   /// The MDD of agent `a` at constraint node `cnode`, whose optimal cost is `cost`. Valid until
   /// the next call of startNode().
@@ -105,6 +140,10 @@ class CbsReasoner {
 
   /// The cardinality of conflict `c` given both agents' MDDs.
   static Cardinality classify(const Conflict& c, const Mdd& ma, const Mdd& mb) noexcept;
+
+  /// The WDG weight of dependent agents a and b at constraint nodes `na`, `nb` (cached): a
+  /// lower bound, at least 1, on the rise of their sum of costs (see the file comment).
+  long long pairWeight(AgentId a, std::uint32_t na, AgentId b, std::uint32_t nb);
 
   /// The heuristic of a node whose conflicts (one per pair of agents) are `conflicts`, with
   /// cardinalities `classes`; `cnode(a)` and `cost(a)` give agent a's constraint node and cost.
@@ -123,6 +162,8 @@ class CbsReasoner {
   std::size_t mdd_size_ = 0;
   PlaceCollisions collisions_;
   std::map<std::tuple<AgentId, std::uint32_t, AgentId, std::uint32_t>, bool> dependent_;
+  Planner plan_;
+  std::map<std::tuple<AgentId, std::uint32_t, AgentId, std::uint32_t>, long long> weights_;
 };
 
 }  // namespace detail

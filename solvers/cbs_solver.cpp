@@ -188,7 +188,8 @@ SolveResult CbsSolver::solve(const SolveInput& input) {
   if (reasoning) {
     reasoner = std::make_unique<detail::CbsReasoner>(
         inst, input.conflicts,
-        [&](AgentId a) -> const DistanceTable& { return session.distances(a); }, addConstraints);
+        [&](AgentId a) -> const DistanceTable& { return session.distances(a); }, addConstraints,
+        [&](AgentId a, const ConstraintTable& t) { return session.plan(a, t); });
   }
   std::vector<std::uint32_t> cnode_of(n);  // each agent's constraint node (cbs_heuristic.hpp)
   std::vector<detail::Cardinality> classes;

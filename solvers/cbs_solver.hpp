@@ -32,26 +32,28 @@
 ///   known (what the conflict checker reports), so a pair's later cardinal conflict is not seen.
 /// - "bypass" (ICBS): a child whose replanned path keeps the node's cost with fewer conflicting
 ///   pairs gives its path to the node instead of being added; the node then splits again.
-/// - "heuristic" = none | cg | dg: f = g + h with an admissible h from the node's conflicts
+/// - "heuristic" = none | cg | dg | wdg: f = g + h with an admissible h from the node's conflicts
 ///   (solvers/cbs_heuristic.hpp): cg, the minimum vertex cover of the cardinal-conflict graph
 ///   (Felner, Li, Boyarski, Ma, Cohen, Kumar, Koenig, "Adding Heuristics to Conflict-Based
 ///   Search for Multi-Agent Path Finding", ICAPS 2018); dg, that of the dependency graph, where
 ///   two agents depend when no pair of their MDDs' paths is conflict-free under the conflict
 ///   model (Li, Felner, Boyarski, Ma, Koenig, "Improved Heuristics for Multi-Agent Path Finding
-///   with Conflict-Based Search", IJCAI 2019). Each unit of cover is one timestep: a cardinal or
+///   with Conflict-Based Search", IJCAI 2019); wdg (the same paper), the minimum weighted vertex
+///   cover of that graph, each dependent or cardinal pair weighing the least rise of its two
+///   agents' sum of costs, from a two-agent CBS under both agents' constraints of the node
+///   (cached per pair of constraint nodes; a lower bound when its node budget runs out, 1 when
+///   a low-level search of it was cut). Each unit of cover is one timestep: a cardinal or
 ///   dependent pair makes at least one of its agents arrive later. h is computed when a node is
 ///   first taken from the open list; a node whose f rises goes back (children start from their
 ///   parent's f, which is admissible as their solutions are a subset of the parent's).
 ///
-/// Not implemented: the weighted dependency graph (WDG: two-agent CBS lower bounds per pair;
-/// it needs a CBS run seeded with both agents' constraints), disjoint splitting (Li et al. 2019:
-/// with conflicts between different places, the positive constraint "a must be at place_a"
-/// does not imply that b must avoid place_b, so each branch must carry the other agent's whole
-/// set of conflicting places - not done), target reasoning (Li et al. 2021: its length
-/// constraints need a conflict at an agent's goal after its arrival, plus a low level that can
-/// plan with "stay off the goal until t" - left out), and rectangle / corridor symmetry
-/// reasoning, which is specific to 4-connected unit grids with vertex and swap conflicts, not
-/// our roadmaps and footprint conflicts.
+/// Not implemented: disjoint splitting (Li et al. 2019: with conflicts between different places,
+/// the positive constraint "a must be at place_a" does not imply that b must avoid place_b, so
+/// each branch must carry the other agent's whole set of conflicting places - not done), target
+/// reasoning (Li et al. 2021: its length constraints need a conflict at an agent's goal after its
+/// arrival, plus a low level that can plan with "stay off the goal until t" - left out), and
+/// rectangle / corridor symmetry reasoning, which is specific to 4-connected unit grids with
+/// vertex and swap conflicts, not our roadmaps and footprint conflicts.
 ///
 /// Registry name "cbsh": this class with prioritize_conflicts, bypass and heuristic=dg, the
 /// best combination measured (random-32-32-10, room-32-32-4, maze-32-32-2 at r = 1 and 2,
@@ -94,7 +96,7 @@ class CbsSolver : public Solver {
     bool avoidance_table = true;  ///< "ll_cat": low-level ties by conflicts with other paths
     bool prioritize_conflicts = false;            ///< "prioritize_conflicts": cardinal first
     bool bypass = false;                          ///< "bypass": adopt equal-cost better paths
-    CbsHeuristic heuristic = CbsHeuristic::None;  ///< "heuristic": none, cg or dg
+    CbsHeuristic heuristic = CbsHeuristic::None;  ///< "heuristic": none, cg, dg or wdg
 
     /// Reads key/value pairs; throws InputError for an unknown key or a bad value.
     static Params fromList(const ParamList& list);

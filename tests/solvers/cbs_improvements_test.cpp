@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <limits>
+#include <numeric>
 #include <random>
 
 #include "mrmp/envs/problem.hpp"
@@ -95,6 +97,8 @@ std::vector<Variant> variants() {
           {"cbs", {{"prioritize_conflicts", "true"}, {"heuristic", "cg"}}},
           {"cbs", {{"bypass", "true"}, {"heuristic", "dg"}}},
           {"cbs", {{"prioritize_conflicts", "true"}, {"bypass", "true"}, {"heuristic", "cg"}}},
+          {"cbs", {{"heuristic", "wdg"}}},
+          {"cbs", {{"prioritize_conflicts", "true"}, {"bypass", "true"}, {"heuristic", "wdg"}}},
           {"cbsh", {}}};
 }
 
@@ -191,7 +195,7 @@ TEST(CbsImprovements, HeuristicsSeeDisjointCardinalConflictsAtTheRoot) {
     EXPECT_EQ(sumOfCosts(r.solution), 10);
     EXPECT_LE(r.stats.hl_expanded, vanilla.stats.hl_expanded);
   }
-  for (const char* h : {"cg", "dg"}) {
+  for (const char* h : {"cg", "dg", "wdg"}) {
     EXPECT_EQ(solveWith("cbs", p, {{"heuristic", h}}).stats.hl_expanded, 3u) << h;
   }
   EXPECT_EQ(solveWith("cbsh", p).stats.hl_expanded, 3u);
@@ -214,6 +218,33 @@ TEST(CbsImprovements, CardinalConflictsFirstSaveNodes) {
   EXPECT_EQ(sumOfCosts(first.solution), 21);
   EXPECT_EQ(vanilla.stats.hl_expanded, 4u);
   EXPECT_EQ(first.stats.hl_expanded, 3u);
+}
+
+TEST(CbsImprovements, WeightedDependenciesSaveNodesInACorridor) {
+  // Two agents meet head-on in a corridor with one siding: one of them must step aside and wait,
+  // which costs more than the one timestep a dependency counts. The two-agent CBS of the WDG
+  // finds the whole rise at the root, so WDG expands fewer nodes than DG.
+  const GridMap map = parseRows({"@@@.@@@", "......."});
+  const Problem p = gridProblem(map, 1, {{0, 1, 6, 1}, {6, 1, 0, 1}});
+  const SolveResult vanilla = solveWith("cbs", p);
+  ASSERT_TRUE(vanilla.solved());
+  for (const bool improved : {false, true}) {
+    SCOPED_TRACE(improved ? "prioritize_conflicts, bypass" : "alone");
+    ParamList dg{{"heuristic", "dg"}}, wdg{{"heuristic", "wdg"}};
+    if (improved) {
+      for (ParamList* l : {&dg, &wdg}) {
+        l->emplace_back("prioritize_conflicts", "true");
+        l->emplace_back("bypass", "true");
+      }
+    }
+    const SolveResult with_dg = solveWith("cbs", p, dg);
+    const SolveResult with_wdg = solveWith("cbs", p, wdg);
+    ASSERT_TRUE(with_dg.solved());
+    ASSERT_TRUE(with_wdg.solved());
+    EXPECT_EQ(sumOfCosts(with_dg.solution), sumOfCosts(vanilla.solution));
+    EXPECT_EQ(sumOfCosts(with_wdg.solution), sumOfCosts(vanilla.solution));
+    EXPECT_LT(with_wdg.stats.hl_expanded, with_dg.stats.hl_expanded);
+  }
 }
 
 TEST(CbsImprovements, ParametersAreParsedAndRecorded) {
@@ -239,7 +270,8 @@ TEST(CbsImprovements, ParametersAreParsedAndRecorded) {
     makeSolver("cbs", {{"heuristic", "wdgx"}});
     ADD_FAILURE() << "no error";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), "parameter 'heuristic': expected none, cg or dg, got 'wdgx'");
+    EXPECT_EQ(std::string(e.what()),
+              "parameter 'heuristic': expected none, cg, dg or wdg, got 'wdgx'");
   }
   try {
     makeSolver("cbsh", {{"nope", "1"}});
@@ -269,6 +301,41 @@ TEST(CbsImprovements, MinimumVertexCoverMatchesBruteForce) {
     EXPECT_EQ(detail::minimumVertexCover(edges), best) << "trial " << trial;
     // A tiny budget still gives a lower bound.
     EXPECT_LE(detail::minimumVertexCover(edges, 3), best);
+  }
+}
+
+TEST(CbsImprovements, MinimumWeightedVertexCoverMatchesBruteForce) {
+  std::mt19937_64 rng(6);
+  for (int trial = 0; trial < 200; ++trial) {
+    const int n = 1 + int(rng() % 7);
+    std::vector<std::tuple<AgentId, AgentId, long long>> edges;
+    long long top = 0;
+    for (int u = 0; u < n; ++u) {
+      for (int v = u + 1; v < n; ++v) {
+        if (rng() % 2 == 0) continue;
+        const long long w = 1 + static_cast<long long>(rng() % 4);
+        edges.emplace_back(AgentId(2 * u + 1), AgentId(2 * v + 1), w);  // sparse ids
+        top = std::max(top, w);
+      }
+    }
+    // Every assignment of 0..top to each vertex.
+    long long best = std::numeric_limits<long long>::max();
+    std::vector<long long> x(n, 0);
+    for (;;) {
+      bool ok = true;
+      for (const auto& [u, v, w] : edges) ok = ok && x[u / 2] + x[v / 2] >= w;
+      if (ok) best = std::min(best, std::accumulate(x.begin(), x.end(), 0LL));
+      int k = 0;
+      while (k < n && x[k] == top) x[k++] = 0;
+      if (k == n) break;
+      ++x[k];
+    }
+    if (edges.empty()) best = 0;
+    EXPECT_EQ(detail::minimumWeightedVertexCover(edges), best) << "trial " << trial;
+    // A tiny budget still gives a lower bound, at least the heaviest edge.
+    const long long bound = detail::minimumWeightedVertexCover(edges, 2);
+    EXPECT_LE(bound, best) << "trial " << trial;
+    if (!edges.empty()) EXPECT_GE(bound, top) << "trial " << trial;
   }
 }
 

@@ -122,13 +122,16 @@ TEST(SolverContract, AgreesWithBruteForceOnRandomTinyInstances) {
       if (name == "cbs" || name == "cbsh") {
         ASSERT_TRUE(res.solved()) << toString(res.status);
         EXPECT_EQ(sumOfCosts(res.solution), *optimum);
-        // Neither tie-breaking nor the improvements (each alone) change the optimum.
-        for (const ParamList& params :
-             std::vector<ParamList>{{{"ll_cat", "false"}, {"hl_conflict_ties", "false"}},
-                                    {{"prioritize_conflicts", "true"}},
-                                    {{"bypass", "true"}},
-                                    {{"heuristic", "cg"}},
-                                    {{"heuristic", "dg"}, {"ll_cat", "false"}}}) {
+        // Neither tie-breaking nor the improvements (each alone; wdg also with prioritisation
+        // and bypass) change the optimum.
+        for (const ParamList& params : std::vector<ParamList>{
+                 {{"ll_cat", "false"}, {"hl_conflict_ties", "false"}},
+                 {{"prioritize_conflicts", "true"}},
+                 {{"bypass", "true"}},
+                 {{"heuristic", "cg"}},
+                 {{"heuristic", "dg"}, {"ll_cat", "false"}},
+                 {{"heuristic", "wdg"}},
+                 {{"heuristic", "wdg"}, {"prioritize_conflicts", "true"}, {"bypass", "true"}}}) {
           SCOPED_TRACE(params.front().first + "=" + params.front().second);
           const SolveResult plain = solveWith(name, p, 20, params);
           ASSERT_TRUE(plain.solved()) << toString(plain.status);
