@@ -58,7 +58,7 @@ LowLevelResult SolveSession::plan(AgentId a, const ConstraintTable& table,
   const Roadmap& roadmap = input_.instance.roadmap(a);
   const VertexId start = input_.instance.agents[a].start;
   LowLevelResult r =
-      kind_ == LowLevelKind::Sipp
+      resolveLowLevel(kind_, roadmap) == LowLevelKind::Sipp
           ? sipp_.search(roadmap, start, *distances_[a], table, input_.termination, avoid)
           : astar_.search(roadmap, start, *distances_[a], table, input_.termination, avoid);
   stats_.low_level_s +=
@@ -85,11 +85,20 @@ SolveResult SolveSession::finish(SolveStatus status, Solution solution) {
 LowLevelKind parseLowLevel(const std::string& key, const std::string& value) {
   if (value == "astar") return LowLevelKind::AStar;
   if (value == "sipp") return LowLevelKind::Sipp;
-  throw InputError("parameter '" + key + "': expected astar or sipp, got '" + value + "'");
+  if (value == "auto") return LowLevelKind::Auto;
+  throw InputError("parameter '" + key + "': expected astar, sipp or auto, got '" + value + "'");
 }
 
 const char* lowLevelName(LowLevelKind kind) noexcept {
-  return kind == LowLevelKind::Sipp ? "sipp" : "astar";
+  switch (kind) {
+    case LowLevelKind::Sipp:
+      return "sipp";
+    case LowLevelKind::Auto:
+      return "auto";
+    case LowLevelKind::AStar:
+      break;
+  }
+  return "astar";
 }
 
 std::uint64_t parseUnsigned(const std::string& key, const std::string& value) {

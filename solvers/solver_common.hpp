@@ -10,10 +10,10 @@
 
 #include "mrmp/params.hpp"
 #include "mrmp/solve_result.hpp"
-#include "mrmp/termination.hpp"
 #include "mrmp/solvers/sipp.hpp"
 #include "mrmp/solvers/solver.hpp"
 #include "mrmp/solvers/space_time_astar.hpp"
+#include "mrmp/termination.hpp"
 
 namespace mrmp {
 
@@ -76,9 +76,9 @@ class SolveSession {
   std::chrono::steady_clock::time_point start_;
 };
 
-/// Reads a low-level search kind ("astar" or "sipp"); throws InputError naming the key.
+/// Reads a low-level search kind ("astar", "sipp" or "auto"); throws InputError naming the key.
 LowLevelKind parseLowLevel(const std::string& key, const std::string& value);
-/// The parameter value of a low-level search kind: "astar" or "sipp".
+/// The parameter value of a low-level search kind: "astar", "sipp" or "auto".
 const char* lowLevelName(LowLevelKind kind) noexcept;
 /// Reads an unsigned integer parameter; throws InputError naming the key.
 std::uint64_t parseUnsigned(const std::string& key, const std::string& value);

@@ -102,3 +102,13 @@ LowLevelResult SpaceTimeAStar::search(const Roadmap& roadmap, VertexId start,
 }
 
 }  // namespace mrmp
+
+namespace mrmp {
+
+LowLevelKind resolveLowLevel(LowLevelKind kind, const Roadmap& roadmap) noexcept {
+  if (kind != LowLevelKind::Auto) return kind;
+  const auto& lattice = roadmap.lattice();
+  return lattice && lattice->spacing >= 1.0 ? LowLevelKind::AStar : LowLevelKind::Sipp;
+}
+
+}  // namespace mrmp

@@ -7,11 +7,11 @@
 
 #include "mrmp/path.hpp"
 #include "mrmp/roadmap.hpp"
-#include "mrmp/termination.hpp"
 #include "mrmp/solvers/conflict_avoidance_table.hpp"
 #include "mrmp/solvers/constraint_table.hpp"
 #include "mrmp/solvers/detail/flat_hash.hpp"
 #include "mrmp/solvers/distance_table.hpp"
+#include "mrmp/termination.hpp"
 
 namespace mrmp {
 
@@ -19,7 +19,13 @@ namespace mrmp {
 enum class LowLevelKind : std::uint8_t {
   AStar,  ///< SpaceTimeAStar: states (vertex, time)
   Sipp,   ///< Sipp: states (vertex, safe interval); far fewer states where agents must wait
+  /// Per agent: AStar on a lattice of spacing >= 1 (a MovingAI grid at resolution 1, where few
+  /// places conflict and A* measured faster), Sipp on every other roadmap.
+  Auto,
 };
+
+/// The search `kind` runs on `roadmap` (Auto resolved; AStar and Sipp as they are).
+LowLevelKind resolveLowLevel(LowLevelKind kind, const Roadmap& roadmap) noexcept;
 
 /// Parameters of the low-level search.
 struct LowLevelParams {

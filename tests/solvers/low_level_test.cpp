@@ -10,7 +10,9 @@
 
 #include "mrmp/envs/problem.hpp"
 #include "mrmp/error.hpp"
+#include "mrmp/roadmaps/hybrid_grid_roadmap.hpp"
 #include "mrmp/solvers/solver_registry.hpp"
+#include "mrmp/solvers/space_time_astar.hpp"
 #include "mrmp/validate.hpp"
 
 namespace mrmp {
@@ -102,13 +104,37 @@ TEST(LowLevel, EverySolverWithSippSolvesAPrmProblemWithLongEdges) {
   EXPECT_EQ(checkAll(p, "wall-discs-4"), 8);
 }
 
+// auto: A* on lattices of spacing >= 1 (MovingAI grids at r = 1), SIPP on finer lattices and on
+// roadmaps without a lattice (PRMs).
+TEST(LowLevel, AutoPicksAStarOnUnitLatticesAndSippElsewhere) {
+  const GridMap map(3, 3);
+  auto grid = [&](int r) {
+    HybridGridParams params;
+    params.resolution = r;
+    return buildHybridGridRoadmap(map, params).roadmap;
+  };
+  EXPECT_EQ(resolveLowLevel(LowLevelKind::Auto, *grid(1)), LowLevelKind::AStar);
+  EXPECT_EQ(resolveLowLevel(LowLevelKind::Auto, *grid(2)), LowLevelKind::Sipp);
+  const Problem p = loadProblemFile(std::string(MRMP_SOURCE_DIR) + "/tests/data/wall-discs-4.yaml");
+  ASSERT_FALSE(p.instance.roadmap(0).lattice().has_value());
+  EXPECT_EQ(resolveLowLevel(LowLevelKind::Auto, p.instance.roadmap(0)), LowLevelKind::Sipp);
+  for (LowLevelKind k : {LowLevelKind::AStar, LowLevelKind::Sipp}) {
+    EXPECT_EQ(resolveLowLevel(k, *grid(1)), k);
+    EXPECT_EQ(resolveLowLevel(k, p.instance.roadmap(0)), k);
+  }
+  // Every solver accepts it.
+  for (const std::string& solver : kSolvers) {
+    EXPECT_NO_THROW(makeSolver(solver, {{"low_level", "auto"}})) << solver;
+  }
+}
+
 TEST(LowLevel, ParameterIsCheckedAndRecorded) {
   for (const std::string& solver : kSolvers) {
     try {
       makeSolver(solver, {{"low_level", "dijkstra"}});
       ADD_FAILURE() << solver << " accepted low_level=dijkstra";
     } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find("parameter 'low_level': expected astar or sipp"),
+      EXPECT_NE(std::string(e.what()).find("parameter 'low_level': expected astar, sipp or auto"),
                 std::string::npos)
           << e.what();
     }
@@ -117,15 +143,15 @@ TEST(LowLevel, ParameterIsCheckedAndRecorded) {
               params.end())
         << solver;
   }
-  // PBS and PP run SIPP by default (chosen by measurement) and record it.
-  for (const std::string& solver : {"pbs", "pp"}) {
+  // PBS and PP run auto by default (chosen by measurement) and record it.
+  for (const char* solver : {"pbs", "pp"}) {
     const ParamList params = makeSolver(solver)->params();
-    EXPECT_NE(std::find(params.begin(), params.end(), ParamList::value_type("low_level", "sipp")),
+    EXPECT_NE(std::find(params.begin(), params.end(), ParamList::value_type("low_level", "auto")),
               params.end())
         << solver;
   }
   // CBS and CBSw/P keep the study's A* by default, and the parameter text they always had.
-  for (const std::string& solver : {"cbs", "cbswp"}) {
+  for (const char* solver : {"cbs", "cbswp"}) {
     const ParamList params = makeSolver(solver)->params();
     for (const auto& [k, v] : params) EXPECT_NE(k, "low_level") << solver;
   }
