@@ -37,7 +37,10 @@ std::string results() {
       "empty-8-8,1,3,pp,2,0.03,,0,0,crash,,,0,0,0,0,0,0,,",
   };
   for (const char* r : rows) {
-    csv += std::string(r) + ",7,30,midpoint,abc123,node-1,2024-05-01T12:00:00Z\n";
+    const std::string row(r);
+    const std::string resolution = row.substr(row.find(',') + 1, 1);
+    csv += row + ",7,30,midpoint,abc123,node-1,2024-05-01T12:00:00Z,grid,resolution=" + resolution +
+           ",,,,\n";
   }
   return csv;
 }
