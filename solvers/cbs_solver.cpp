@@ -38,7 +38,7 @@ CbsSolver::Params CbsSolver::Params::cbsh() {
   Params p;
   p.prioritize_conflicts = true;
   p.bypass = true;
-  p.heuristic = CbsHeuristic::Dg;
+  p.heuristic = CbsHeuristic::Wdg;
   return p;
 }
 

@@ -55,12 +55,20 @@
 /// rectangle / corridor symmetry reasoning, which is specific to 4-connected unit grids with
 /// vertex and swap conflicts, not our roadmaps and footprint conflicts.
 ///
-/// Registry name "cbsh": this class with prioritize_conflicts, bypass and heuristic=dg, the
-/// best combination measured (random-32-32-10, room-32-32-4, maze-32-32-2 at r = 1 and 2,
-/// scenarios 1-2, 10 to 30 agents, 20 s each, one run on a loaded machine): it solved 27 of 28
-/// instances (vanilla 23, prioritisation or bypass alone 23-25, cg or dg alone 24, all three
-/// with cg 26) and, on the 23 that all solved, expanded 0.04 of vanilla's nodes in 0.18 of its
-/// CPU time (with cg instead of dg: 0.16; each option alone: 0.31 - 0.73).
+/// Registry name "cbsh": this class with prioritize_conflicts, bypass and heuristic=wdg. With
+/// dg instead of wdg it was the best combination measured first (random-32-32-10, room-32-32-4,
+/// maze-32-32-2 at r = 1 and 2, scenarios 1-2, 10 to 30 agents, 20 s each, one run on a loaded
+/// machine): it solved 27 of 28 instances (vanilla 23, prioritisation or bypass alone 23-25, cg
+/// or dg alone 24, all three with cg 26) and, on the 23 that all solved, expanded 0.04 of
+/// vanilla's nodes in 0.18 of its CPU time (with cg instead of dg: 0.16; each option alone:
+/// 0.31 - 0.73). wdg then replaced dg (random-32-32-10 at r = 1, scenarios 1-2 with 20, 25, 30
+/// agents and 3-5 with 30; room-32-32-4 at r = 1, scenarios 1-2 with 20, 25, 30 and 3-5 with 20,
+/// 25; 20 s each, one run, load average 2-4.6 on 2 shared cores): the same 16 of 21 instances
+/// solved, never more nodes, and on the 16 together 0.28 of dg's nodes in 0.61 of its CPU time
+/// (process start included); the gain is on room-32-32-4's larger trees (0.14 - 0.18 of the
+/// nodes in 0.24 - 0.5 of the CPU time where dg needs thousands of nodes), while on
+/// random-32-32-10 the node counts were equal. wdg alone also solved one instance that dg alone
+/// did not.
 ///
 /// Low level: "low_level" = astar (default: the study's constraint trees) or sipp
 /// (solvers/sipp.hpp: paths of the same optimal costs, so the same solution costs, with far fewer
@@ -104,7 +112,7 @@ class CbsSolver : public Solver {
     /// value, naming `solver`.
     static Params fromList(const ParamList& list, const Params& defaults,
                            const std::string& solver);
-    /// The defaults of "cbsh": prioritize_conflicts, bypass, heuristic=dg.
+    /// The defaults of "cbsh": prioritize_conflicts, bypass, heuristic=wdg.
     static Params cbsh();
     /// The parameters as key/value pairs; the improvements are listed only when on.
     ParamList toList() const;

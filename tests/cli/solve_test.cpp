@@ -99,7 +99,7 @@ TEST_F(SolveCli, CbshSolvesAtTheCostOfCbsAndSweepsRecordItsParameters) {
   auto j = nlohmann::json::parse(out());
   EXPECT_TRUE(j["valid"].get<bool>());
   EXPECT_EQ(j["soc"].get<double>(), cbs_soc);
-  EXPECT_EQ(j["params"]["heuristic"], "dg");
+  EXPECT_EQ(j["params"]["heuristic"], "wdg");
   EXPECT_EQ(j["params"]["bypass"], "true");
   ASSERT_EQ(run(instance + "-s cbs -p heuristic=cg -p prioritize_conflicts=true"), 0) << err();
   j = nlohmann::json::parse(out());
@@ -121,7 +121,7 @@ TEST_F(SolveCli, CbshSolvesAtTheCostOfCbsAndSweepsRecordItsParameters) {
   EXPECT_EQ(std::count(rows.begin(), rows.end(), '\n'), 3) << rows;
   EXPECT_NE(rows.find(",cbsh,2,"), std::string::npos) << rows;
   EXPECT_NE(rows.find(",cbsh,4,"), std::string::npos) << rows;
-  EXPECT_NE(rows.find("prioritize_conflicts=true;bypass=true;heuristic=dg"), std::string::npos)
+  EXPECT_NE(rows.find("prioritize_conflicts=true;bypass=true;heuristic=wdg"), std::string::npos)
       << rows;
 }
 

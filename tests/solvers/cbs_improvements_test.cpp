@@ -1,4 +1,4 @@
-// CBS's improvements (conflict prioritisation, bypass, CG/DG heuristics) and "cbsh": optimal
+// CBS's improvements (conflict prioritisation, bypass, CG/DG/WDG heuristics) and "cbsh": optimal
 // costs equal to vanilla CBS on random instances of every representation (grids at r = 1 and
 // 2, a PRM with edges of several timesteps), solutions checked by the independent validator,
 // fewer constraint-tree nodes where the improvements must help, and the vertex cover.
@@ -83,7 +83,7 @@ SolveResult solveWith(const std::string& solver, const Problem& p, const ParamLi
   return s->solve(SolveInput{p.instance, *p.conflicts, term, nullptr});
 }
 
-// Every option alone, the combinations, and cbsh.
+// Every option alone, the combinations, and cbsh (prioritize_conflicts, bypass and wdg).
 struct Variant {
   std::string solver;
   ParamList params;
@@ -98,7 +98,7 @@ std::vector<Variant> variants() {
           {"cbs", {{"bypass", "true"}, {"heuristic", "dg"}}},
           {"cbs", {{"prioritize_conflicts", "true"}, {"bypass", "true"}, {"heuristic", "cg"}}},
           {"cbs", {{"heuristic", "wdg"}}},
-          {"cbs", {{"prioritize_conflicts", "true"}, {"bypass", "true"}, {"heuristic", "wdg"}}},
+          {"cbs", {{"prioritize_conflicts", "true"}, {"bypass", "true"}, {"heuristic", "dg"}}},
           {"cbsh", {}}};
 }
 
@@ -262,7 +262,7 @@ TEST(CbsImprovements, ParametersAreParsedAndRecorded) {
   };
   EXPECT_TRUE(has(params, "prioritize_conflicts", "true"));
   EXPECT_TRUE(has(params, "bypass", "true"));
-  EXPECT_TRUE(has(params, "heuristic", "dg"));
+  EXPECT_TRUE(has(params, "heuristic", "wdg"));
   const ParamList off = makeSolver("cbsh", {{"bypass", "false"}})->params();
   EXPECT_FALSE(has(off, "bypass", "true"));
   EXPECT_TRUE(has(makeSolver("cbs", {{"heuristic", "cg"}})->params(), "heuristic", "cg"));
