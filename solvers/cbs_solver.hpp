@@ -42,10 +42,12 @@
 ///   cover of that graph, each dependent or cardinal pair weighing the least rise of its two
 ///   agents' sum of costs, from a two-agent CBS under both agents' constraints of the node
 ///   (cached per pair of constraint nodes; a lower bound when its node budget runs out, 1 when
-///   a low-level search of it was cut). Each unit of cover is one timestep: a cardinal or
-///   dependent pair makes at least one of its agents arrive later. h is computed when a node is
-///   first taken from the open list; a node whose f rises goes back (children start from their
-///   parent's f, which is admissible as their solutions are a subset of the parent's).
+///   a low-level search of it was cut; its low-level searches count in the stats' ll_* figures
+///   and low_level_s, and, as all of the heuristic's work, in conflicts_s too, so the two times
+///   overlap). Each unit of cover is one timestep: a cardinal or dependent pair makes at least
+///   one of its agents arrive later. h is computed when a node is first taken from the open
+///   list; a node whose f rises goes back (children start from their parent's f, which is
+///   admissible as their solutions are a subset of the parent's).
 ///
 /// Not implemented: disjoint splitting (Li et al. 2019: with conflicts between different places,
 /// the positive constraint "a must be at place_a" does not imply that b must avoid place_b, so
