@@ -335,7 +335,9 @@ TEST(CbsImprovements, MinimumWeightedVertexCoverMatchesBruteForce) {
     // A tiny budget still gives a lower bound, at least the heaviest edge.
     const long long bound = detail::minimumWeightedVertexCover(edges, 2);
     EXPECT_LE(bound, best) << "trial " << trial;
-    if (!edges.empty()) EXPECT_GE(bound, top) << "trial " << trial;
+    if (!edges.empty()) {
+      EXPECT_GE(bound, top) << "trial " << trial;
+    }
   }
 }
 
