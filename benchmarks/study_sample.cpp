@@ -22,10 +22,10 @@
 #include <map>
 
 #include "mrmp/envs/problem.hpp"
-#include "mrmp/experiments/report_data.hpp"
 #include "mrmp/error.hpp"
-#include "mrmp/validate.hpp"
+#include "mrmp/experiments/report_data.hpp"
 #include "mrmp/solvers/solver_registry.hpp"
+#include "mrmp/validate.hpp"
 
 namespace fs = std::filesystem;
 

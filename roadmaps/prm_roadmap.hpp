@@ -29,9 +29,9 @@
 #include <vector>
 
 #include "mrmp/roadmap.hpp"
-#include "mrmp/termination.hpp"
 #include "mrmp/roadmaps/build_budget.hpp"
 #include "mrmp/roadmaps/roadmap_builder_types.hpp"
+#include "mrmp/termination.hpp"
 
 namespace mrmp {
 

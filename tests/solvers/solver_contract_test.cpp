@@ -10,8 +10,8 @@
 #include "mrmp/envs/lattice_conflict_checker.hpp"
 #include "mrmp/envs/problem.hpp"
 #include "mrmp/error.hpp"
-#include "mrmp/validate.hpp"
 #include "mrmp/solvers/solver_registry.hpp"
+#include "mrmp/validate.hpp"
 
 namespace mrmp {
 namespace {
