@@ -10,6 +10,7 @@
 #include <numeric>
 #include <random>
 
+#include "grid_instances.hpp"
 #include "mrmp/envs/problem.hpp"
 #include "mrmp/error.hpp"
 #include "mrmp/solvers/cbs_heuristic.hpp"
@@ -20,38 +21,9 @@ namespace mrmp {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct Cells {
-  int sx, sy, gx, gy;
-};
-
-GridMap parseRows(const std::vector<std::string>& rows) {
-  GridMap m(int(rows[0].size()), int(rows.size()));
-  for (int y = 0; y < m.height(); ++y) {
-    for (int x = 0; x < m.width(); ++x) m.setBlocked(x, y, rows[y][x] == '@');
-  }
-  return m;
-}
-
-Problem gridProblem(const GridMap& map, int r, const std::vector<Cells>& agents) {
-  GridSettings settings;
-  settings.resolution = r;
-  auto setting = buildGridSetting(map, settings);
-  Scenario scen;
-  scen.file = "test.scen";
-  for (const Cells& c : agents) {
-    ScenarioEntry e;
-    e.map_width = map.width();
-    e.map_height = map.height();
-    e.start_x = c.sx;
-    e.start_y = c.sy;
-    e.goal_x = c.gx;
-    e.goal_y = c.gy;
-    e.line = int(scen.entries.size()) + 2;
-    scen.entries.push_back(e);
-  }
-  return buildGridProblem(setting, scen, int(agents.size()));
-}
+using testing::Cells;
+using testing::gridProblem;
+using testing::parseRows;
 
 // Discs on a PRM of a small map (R2, edges of 1 to 3 timesteps).
 Problem prmProblem(const GridMap& map, const std::vector<Cells>& agents, std::uint64_t seed) {

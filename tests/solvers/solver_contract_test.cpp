@@ -7,6 +7,7 @@
 #include <random>
 
 #include "brute_force.hpp"
+#include "grid_instances.hpp"
 #include "mrmp/envs/lattice_conflict_checker.hpp"
 #include "mrmp/envs/problem.hpp"
 #include "mrmp/error.hpp"
@@ -16,37 +17,9 @@
 namespace mrmp {
 namespace {
 
-struct Cells {
-  int sx, sy, gx, gy;
-};
-
-GridMap parseRows(const std::vector<std::string>& rows) {
-  GridMap m(int(rows[0].size()), int(rows.size()));
-  for (int y = 0; y < m.height(); ++y) {
-    for (int x = 0; x < m.width(); ++x) m.setBlocked(x, y, rows[y][x] == '@');
-  }
-  return m;
-}
-
-Problem makeProblem(const GridMap& map, int r, const std::vector<Cells>& agents) {
-  GridSettings settings;
-  settings.resolution = r;
-  auto setting = buildGridSetting(map, settings);
-  Scenario scen;
-  scen.file = "test.scen";
-  for (const Cells& c : agents) {
-    ScenarioEntry e;
-    e.map_width = map.width();
-    e.map_height = map.height();
-    e.start_x = c.sx;
-    e.start_y = c.sy;
-    e.goal_x = c.gx;
-    e.goal_y = c.gy;
-    e.line = int(scen.entries.size()) + 2;
-    scen.entries.push_back(e);
-  }
-  return buildGridProblem(setting, scen, int(agents.size()));
-}
+using testing::Cells;
+using testing::gridProblem;
+using testing::parseRows;
 
 SolveResult solveWith(const std::string& solver, const Problem& p, double seconds,
                       const ParamList& params = {}) {
@@ -63,7 +36,7 @@ void expectValid(const Problem& p, const SolveResult& r) {
 TEST(SolverContract, PassingBayHasKnownOptimum) {
   // A corridor with one side pocket: one agent must step aside, two extra moves.
   const GridMap map = parseRows({"......", "@@.@@@"});
-  const Problem p = makeProblem(map, 1, {{0, 0, 5, 0}, {5, 0, 0, 0}});
+  const Problem p = gridProblem(map, 1, {{0, 0, 5, 0}, {5, 0, 0, 0}});
   for (const auto& name : solverNames()) {
     SCOPED_TRACE(name);
     const SolveResult r = solveWith(name, p, 10);
@@ -106,7 +79,7 @@ TEST(SolverContract, AgreesWithBruteForceOnRandomTinyInstances) {
     }
     Problem p;
     try {
-      p = makeProblem(map, r, cells);
+      p = gridProblem(map, r, cells);
     } catch (const InputError&) {
       continue;  // duplicate goals, unreachable goal, isolated cell: not a test instance
     }
@@ -153,14 +126,14 @@ TEST(SolverContract, ResolutionFourNeighboursMustKeepApart) {
   // At r = 4 agents a quarter cell apart conflict: a 3x1 corridor with agents at both ends that
   // want to swap has no solution at all (they cannot pass within one cell's width).
   const GridMap map(3, 1);
-  const Problem p = makeProblem(map, 4, {{0, 0, 2, 0}, {2, 0, 0, 0}});
+  const Problem p = gridProblem(map, 4, {{0, 0, 2, 0}, {2, 0, 0, 0}});
   EXPECT_FALSE(testing::bruteForceOptimum(p.instance, *p.geometry));
   // PP cannot prove that: it has tried its orders, nothing more.
   EXPECT_EQ(solveWith("pp", p, 5).status, SolveStatus::Exhausted);
   const SolveResult cbs = solveWith("cbs", p, 0.5);
   EXPECT_EQ(cbs.status, SolveStatus::Timeout);
   // Moving in the same direction, one cell apart, is fine.
-  const Problem q = makeProblem(GridMap(4, 1), 4, {{1, 0, 3, 0}, {0, 0, 2, 0}});
+  const Problem q = gridProblem(GridMap(4, 1), 4, {{1, 0, 3, 0}, {0, 0, 2, 0}});
   const auto opt = testing::bruteForceOptimum(q.instance, *q.geometry);
   ASSERT_TRUE(opt);
   EXPECT_EQ(*opt, 16);  // 2 cells each, 4 timesteps per cell
@@ -177,7 +150,7 @@ TEST(SolverContract, IncompleteSolversReportExhaustedWhereCbsSolves) {
   // goes first takes the straight path and the other can neither pass it nor reach the pocket
   // in time, so no total priority order has a solution; CBS lets one agent wait in the pocket.
   const GridMap map = parseRows({"...", "@.@"});
-  const Problem p = makeProblem(map, 1, {{0, 0, 2, 0}, {2, 0, 0, 0}});
+  const Problem p = gridProblem(map, 1, {{0, 0, 2, 0}, {2, 0, 0, 0}});
   const auto optimum = testing::bruteForceOptimum(p.instance, *p.geometry);
   ASSERT_TRUE(optimum);
   const SolveResult cbs = solveWith("cbs", p, 10);
@@ -197,7 +170,7 @@ TEST(SolverContract, CbsCutByTheExpansionLimitIsExhaustedNotInfeasible) {
   // The corridor swap has no solution, but with an expansion limit CBS's low level gives up
   // rather than proving a branch empty: what remains is no proof. With 3 expansions the root's
   // search fails; with 10 the root is planned and every branch below it is cut.
-  const Problem p = makeProblem(GridMap(6, 1), 1, {{0, 0, 5, 0}, {5, 0, 0, 0}});
+  const Problem p = gridProblem(GridMap(6, 1), 1, {{0, 0, 5, 0}, {5, 0, 0, 0}});
   const SolveResult at_root = solveWith("cbs", p, 10, {{"ll_max_expansions", "3"}});
   EXPECT_EQ(at_root.status, SolveStatus::Exhausted) << toString(at_root.status);
   EXPECT_EQ(at_root.stats.hl_expanded, 0u);
@@ -229,7 +202,7 @@ TEST(SolverContract, UnreachableGoalIsInfeasibleBeforeSearch) {
 
 TEST(SolverContract, NodeLimitAndStopFlagEndTheSearch) {
   const GridMap map(3, 1);
-  const Problem p = makeProblem(map, 1, {{0, 0, 2, 0}, {2, 0, 0, 0}});  // no solution
+  const Problem p = gridProblem(map, 1, {{0, 0, 2, 0}, {2, 0, 0, 0}});  // no solution
   for (const auto& name : {"cbs", "cbsh", "cbswp", "pbs"}) {
     auto s = makeSolver(name);
     Termination limit;

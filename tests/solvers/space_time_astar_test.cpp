@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "two_route_grid.hpp"
+
 namespace mrmp {
 namespace {
 
@@ -109,20 +111,7 @@ TEST(SpaceTimeAStar, ExpansionLimitAndStopFlag) {
 
 TEST(SpaceTimeAStar, TiesGoToFewerConflictsWithOtherAgents) {
   // A 2x3 grid: two equally short routes from 0 to 5; another agent sits on the upper one.
-  RoadmapBuilder b(ConfigSpace::R2);
-  for (int y = 0; y < 2; ++y) {
-    for (int x = 0; x < 3; ++x) {
-      const double c[2] = {double(x), double(y)};
-      b.addVertex(c);
-    }
-  }
-  b.addEdge(0, 1);
-  b.addEdge(1, 2);
-  b.addEdge(3, 4);
-  b.addEdge(4, 5);
-  b.addEdge(0, 3);
-  b.addEdge(2, 5);
-  const Roadmap r = std::move(b).build();
+  const Roadmap r = testing::twoRouteGrid();
   const DistanceTable h(r, 5);
   SpaceTimeAStar astar;
   ConstraintTable table(5);
