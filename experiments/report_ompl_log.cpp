@@ -30,20 +30,15 @@ std::string token(const std::string& s, const char* fallback) {
   return out;
 }
 
-/// The statuses of the status ENUM, in value order.
+/// The statuses of the status ENUM, in value order: every row status, then the two the log adds
+/// (a solution found invalid, a row without a solution).
 const std::vector<std::string>& statuses() {
-  static const std::vector<std::string> kStatuses = {"solved",
-                                                     "timeout",
-                                                     "infeasible",
-                                                     "exhausted",
-                                                     "node_limit",
-                                                     "interrupted",
-                                                     row_status::kError,
-                                                     row_status::kCrash,
-                                                     row_status::kKilled,
-                                                     row_status::kOutOfMemory,
-                                                     "invalid",
-                                                     "unsolved"};
+  static const std::vector<std::string> kStatuses = [] {
+    std::vector<std::string> all = knownStatuses();
+    all.push_back("invalid");
+    all.push_back("unsolved");
+    return all;
+  }();
   return kStatuses;
 }
 

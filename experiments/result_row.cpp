@@ -1,10 +1,10 @@
 #include "mrmp/experiments/result_row.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <map>
-#include <set>
 #include <system_error>
 #include <type_traits>
 
@@ -201,18 +201,23 @@ std::vector<std::string> toFields(const ResultRow& r) {
           optional(r.conflict_table_s)};
 }
 
+const std::vector<std::string>& knownStatuses() {
+  static const std::vector<std::string> kKnown = {"solved",
+                                                  "timeout",
+                                                  "infeasible",
+                                                  "exhausted",
+                                                  "node_limit",
+                                                  "interrupted",
+                                                  row_status::kError,
+                                                  row_status::kCrash,
+                                                  row_status::kKilled,
+                                                  row_status::kOutOfMemory};
+  return kKnown;
+}
+
 bool isKnownStatus(const std::string& status) {
-  static const std::set<std::string> kKnown = {"solved",
-                                               "timeout",
-                                               "infeasible",
-                                               "exhausted",
-                                               "node_limit",
-                                               "interrupted",
-                                               row_status::kError,
-                                               row_status::kCrash,
-                                               row_status::kKilled,
-                                               row_status::kOutOfMemory};
-  return kKnown.count(status) > 0;
+  const auto& known = knownStatuses();
+  return std::find(known.begin(), known.end(), status) != known.end();
 }
 
 std::string resultFieldError(const std::string& column, const std::string& value) {

@@ -89,6 +89,10 @@ std::vector<std::string> toFields(const ResultRow& row);
 /// Whether a row may have `status`: a solver's (solved, timeout, infeasible, exhausted,
 /// node_limit, interrupted) or a row_status.
 bool isKnownStatus(const std::string& status);
+/// Every status a row may have, in a fixed order: the solver statuses (solved, timeout,
+/// infeasible, exhausted, node_limit, interrupted), then the row_status values (error, crash,
+/// killed, out_of_memory).
+const std::vector<std::string>& knownStatuses();
 
 /// Why `value` is not a valid field of results column `column`, or empty when it is (and for
 /// columns resultColumns() does not have). Numbers are plain decimal text, finite and
