@@ -127,7 +127,14 @@ bool parseBool(const std::string& key, const std::string& value) {
 
 void rejectUnknown(const std::string& solver, const ParamList& params,
                    const std::vector<std::string>& known) {
-  for (const auto& [k, v] : params) {
+  for (auto it = params.begin(); it != params.end(); ++it) {
+    const std::string& k = it->first;
+    const auto again =
+        std::find_if(params.begin(), it, [&](const auto& p) { return p.first == k; });
+    if (again != it) {
+      throw InputError("solver " + solver + ": parameter '" + k + "' given twice ('" +
+                       again->second + "' and '" + it->second + "')");
+    }
     if (std::find(known.begin(), known.end(), k) == known.end()) {
       std::string list;
       for (const auto& n : known) list += (list.empty() ? "" : ", ") + n;

@@ -84,7 +84,7 @@ const char* lowLevelName(LowLevelKind kind) noexcept;
 std::uint64_t parseUnsigned(const std::string& key, const std::string& value);
 /// Reads a boolean parameter ("true/false/1/0/yes/no"); throws InputError naming the key.
 bool parseBool(const std::string& key, const std::string& value);
-/// Throws InputError naming the first key not in `known`.
+/// Throws InputError naming the first key not in `known`, or the first key given twice.
 void rejectUnknown(const std::string& solver, const ParamList& params,
                    const std::vector<std::string>& known);
 

@@ -128,6 +128,20 @@ TEST(LowLevel, AutoPicksAStarOnUnitLatticesAndSippElsewhere) {
   }
 }
 
+// A key given twice is an error naming it and both values, not a silent last (or first) one.
+TEST(LowLevel, AParameterGivenTwiceIsAnError) {
+  for (const std::string& solver : kSolvers) {
+    try {
+      makeSolver(solver,
+                 {{"low_level", "sipp"}, {"ll_max_expansions", "5"}, {"low_level", "astar"}});
+      ADD_FAILURE() << solver << " accepted low_level twice";
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()),
+                "solver " + solver + ": parameter 'low_level' given twice ('sipp' and 'astar')");
+    }
+  }
+}
+
 TEST(LowLevel, ParameterIsCheckedAndRecorded) {
   for (const std::string& solver : kSolvers) {
     try {
