@@ -10,6 +10,7 @@
 #include "mrmp/envs/problem.hpp"
 #include "mrmp/envs/problem_file.hpp"
 #include "mrmp/envs/roadmap_conflict_checker.hpp"
+#include "mrmp/roadmaps/prm_roadmap.hpp"
 #include "mrmp/solvers/sipp.hpp"
 #include "mrmp/solvers/solver_registry.hpp"
 #include "mrmp/solvers/space_time_astar.hpp"
@@ -248,6 +249,25 @@ void BM_AvoidanceRebuild(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_AvoidanceRebuild)->Args({1, 32})->Args({4, 32})->Unit(benchmark::kMicrosecond);
+
+// A PRM in a free 100 x 100 square (R2, k = 10): sampling and the nearest-neighbour queries,
+// with a motion check that accepts everything. Argument: vertices.
+void BM_PrmBuild(benchmark::State& state) {
+  mrmp::PrmParams params;
+  params.vertices = std::size_t(state.range(0));
+  params.k = 10;
+  params.seed = 1;
+  const mrmp::StateValidity free_state = [](const double*) { return true; };
+  const mrmp::MotionValidity free_motion = [](const double*, const double*) { return true; };
+  std::size_t edges = 0;
+  for (auto _ : state) {
+    const mrmp::Roadmap r = mrmp::buildPrmRoadmap(mrmp::ConfigSpace::R2, {0, 100, 0, 100},
+                                                  free_state, free_motion, params, {});
+    edges = r.numEdges();
+  }
+  state.counters["edges"] = double(edges);
+}
+BENCHMARK(BM_PrmBuild)->Arg(2000)->Arg(20000)->Unit(benchmark::kMillisecond);
 
 // The swept conflict tables of examples/problems/warehouse.yaml (three robot types on SE(2) PRMs,
 // one of them a mesh): the slow part of setting up robot problems. Argument: threads.

@@ -20,6 +20,7 @@
 #include <ompl/base/ValidStateSampler.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/datastructures/NearestNeighborsLinear.h>
 #include <ompl/geometric/planners/prm/PRM.h>
 #include <ompl/geometric/planners/prm/PRMstar.h>
 #include <ompl/util/Console.h>
@@ -301,6 +302,9 @@ Roadmap buildPrmRoadmapWith(ConfigSpace space, const ConfigBounds& bounds,
       prm = std::make_unique<og::PRM>(si);
     }
     // Neighbours from our own exact index (ties by vertex id), so a seed gives one roadmap.
+    // OMPL's own index is then only ever added to, never queried: the linear one (a list) instead
+    // of its default tree keeps that free.
+    prm->setNearestNeighbors<ompl::NearestNeighborsLinear>();
     {
       const auto states = boost::get(og::PRM::vertex_state_t(), prm->getRoadmap());
       const og::PRM& planner = *prm;
