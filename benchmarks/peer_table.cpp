@@ -7,7 +7,7 @@
 //
 // Usage: peer_table [--movingai DIR] [--maps a,b,...] [--scenarios 1-3] [--solvers "cbs;pbs"]
 //                   [--resolution R] [--time-limit S] [--max-k K] [--jobs N] [--csv FILE]
-//                   [--berlin]
+//                   [--clock wall|cpu] [--berlin]
 // See benchmarks/README.md. Progress goes to stderr, the table to stdout. Exit code 0, 1 when a
 // solution was invalid or the run was interrupted, 2 for bad options or input files.
 
@@ -33,6 +33,7 @@
 #include "mrmp/experiments/provenance.hpp"
 #include "mrmp/experiments/report_data.hpp"
 #include "mrmp/solvers/solver_registry.hpp"
+#include "mrmp/termination.hpp"
 
 namespace fs = std::filesystem;
 
@@ -42,7 +43,7 @@ const char* const kHelp =
     "usage: peer_table [--movingai DIR] [--maps a,b,...] [--scenarios 1-3] [--solvers "
     "\"cbs;pbs:key=value\"]\n"
     "                  [--resolution R] [--time-limit S] [--max-k K] [--jobs N] [--csv FILE] "
-    "[--berlin]\n";
+    "[--clock wall|cpu] [--berlin]\n";
 
 const std::vector<std::string> kDefaultMaps = {"random-32-32-10", "room-32-32-4", "maze-32-32-2",
                                                "den312d", "empty-32-32"};
@@ -70,6 +71,7 @@ struct Options {
   int jobs = 1;
   std::string csv;
   bool berlin = false;
+  bool cpu_clock = false;  // --clock cpu: the limit counts the instance thread's CPU time
 };
 
 // A solver configuration: "name" or "name:key=value,key=value".
@@ -182,6 +184,11 @@ Options parseOptions(int argc, char** argv, const fs::path& repo) {
       o.jobs = int(number(k, v, 1, 256, true));
     } else if (k == "--csv") {
       o.csv = v;
+    } else if (k == "--clock") {
+      if (v != "wall" && v != "cpu") {
+        throw mrmp::InputError("--clock: '" + v + "' is not wall or cpu");
+      }
+      o.cpu_clock = v == "cpu";
     } else {
       throw mrmp::InputError("unknown option " + k);
     }
@@ -204,12 +211,6 @@ int nextK(int k, bool berlin) {
   if (k < 100) return k + 4;
   if (k < 300) return k + 20;
   return k + 50;
-}
-
-double threadCpuSeconds() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
 }
 
 std::string fixed(double v, int digits) {
@@ -277,11 +278,12 @@ void runSeries(SeriesRun& s, Shared& shared) {
     task.series = &series;
     task.agents = k;
     task.time_limit_s = o.time_limit;
+    task.cpu_time_limit = o.cpu_clock;
     task.stop = &g_stop;
-    const double cpu0 = threadCpuSeconds();
+    const double cpu0 = mrmp::Termination::threadCpuSeconds();
     const mrmp::InstanceOutcome out =
         mrmp::runInstance(task, shared.settings[s.map], s.scen, nullptr);
-    const double cpu = threadCpuSeconds() - cpu0;
+    const double cpu = mrmp::Termination::threadCpuSeconds() - cpu0;
     const mrmp::ResultRow& r = out.row;
     const bool invalid = r.valid.has_value() && !*r.valid;
     const bool ok = r.solved() && !invalid;
@@ -419,7 +421,8 @@ int run(const Options& o, const std::vector<Config>& configs) {
             << (o.berlin ? "10, 20, 30, ..." : "4, 8, ..., 100, 120, ..., 300, 350, 400, ...")
             << (o.max_k > 0 ? " up to " + std::to_string(o.max_k) : std::string())
             << ", stopping at the first k not solved (or not valid); " << figure(o.time_limit)
-            << " s per instance (its conflict checker, heuristic tables and search), one thread "
+            << (o.cpu_clock ? " s of CPU time" : " s")
+            << " per instance (its conflict checker, heuristic tables and search), one thread "
                "per instance, "
             << o.jobs
             << " instance(s) at a time; a cell is the median over the scenarios of the "

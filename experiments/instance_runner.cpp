@@ -111,7 +111,8 @@ InstanceOutcome runProblemInstance(const InstanceTask& task, const SharedProblem
   recordRepresentation(out.row, shared.setting->representation);
   out.row.conflict_table_s = shared.conflict_table_s;
   Termination termination;
-  termination.setTimeLimit(task.time_limit_s);
+  task.cpu_time_limit ? termination.setCpuTimeLimit(task.time_limit_s)
+                      : termination.setTimeLimit(task.time_limit_s);
   termination.setStopFlag(task.stop);
   Problem problem;
   std::unique_ptr<Solver> solver;
@@ -144,7 +145,8 @@ InstanceOutcome runInstance(const InstanceTask& task, std::shared_ptr<const Prob
   // As for `mrmp solve`, the limit covers the instance's own setup (its conflict checker) and
   // the search; the shared setting and distance tables were built once, before.
   Termination termination;
-  termination.setTimeLimit(task.time_limit_s);
+  task.cpu_time_limit ? termination.setCpuTimeLimit(task.time_limit_s)
+                      : termination.setTimeLimit(task.time_limit_s);
   termination.setStopFlag(task.stop);
   Problem problem;
   std::unique_ptr<Solver> solver;

@@ -16,9 +16,12 @@ namespace mrmp {
 
 /// An instance of a series and its limits.
 struct InstanceTask {
-  const Series* series = nullptr;              ///< the series (must outlive the task)
-  int agents = 0;                              ///< the first `agents` agents of the scenario
-  double time_limit_s = 0.0;                   ///< deadline of the instance's setup and search
+  const Series* series = nullptr;  ///< the series (must outlive the task)
+  int agents = 0;                  ///< the first `agents` agents of the scenario
+  double time_limit_s = 0.0;       ///< deadline of the instance's setup and search
+  /// Whether time_limit_s counts the CPU time of the thread that runs the instance instead of
+  /// wall time (Termination::setCpuTimeLimit).
+  bool cpu_time_limit = false;
   EdgeCheck edge_check = EdgeCheck::Midpoint;  ///< recorded in the row (the setting's check)
   const std::atomic<bool>* stop = nullptr;     ///< optional stop flag for the solver
   /// Series of kAutoSolver: the solver the advice chose (cbs or cbswp), run with its defaults;

@@ -118,6 +118,16 @@ TEST_F(PeerTableTest, SameTableWithParallelJobs) {
   EXPECT_NE(out().find("| cbs | 6+ |\n"), std::string::npos) << out();
 }
 
+TEST_F(PeerTableTest, CpuClockGivesTheSameTableAndSaysSo) {
+  ASSERT_EQ(run("--maps tiny --scenarios 1,2 --solvers cbs --time-limit 1 --max-k 8 --clock cpu"),
+            0)
+      << err();
+  EXPECT_NE(out().find("| cbs | 6+ |\n"), std::string::npos) << out();
+  EXPECT_NE(out().find("1 s of CPU time per instance"), std::string::npos) << out();
+  ASSERT_EQ(run("--maps tiny --scenarios 1 --solvers cbs --time-limit 1 --max-k 4"), 0) << err();
+  EXPECT_EQ(out().find("CPU time per instance"), std::string::npos) << out();
+}
+
 TEST_F(PeerTableTest, IssueFiguresAreReferenceRowsAtResolutionOne) {
   writeMap("empty-32-32", 32, 32, std::string(32, '.'));
   std::string scen = "version 1\n";
@@ -165,6 +175,8 @@ TEST_F(PeerTableTest, BadOptionsAndFilesAreOneLineErrors) {
   EXPECT_TRUE(oneLineError("--max-k: expected a whole number"));
   EXPECT_EQ(run("--maps tiny --scenarios 3-1"), 2);
   EXPECT_TRUE(oneLineError("3-1"));
+  EXPECT_EQ(run("--maps tiny --clock user"), 2);
+  EXPECT_TRUE(oneLineError("--clock: 'user' is not wall or cpu"));
   EXPECT_EQ(run("--maps tiny --max-k"), 2);
   EXPECT_TRUE(oneLineError("--max-k: needs a value"));
   EXPECT_EQ(run("--maps nowhere --scenarios 1"), 2);

@@ -109,5 +109,33 @@ TEST(DistanceTableTermination, StopsWithInterruptedAndIsNotCached) {
   for (VertexId v = 0; v < roadmap.numVertices(); ++v) ASSERT_EQ(with[v], without[v]) << v;
 }
 
+// A CPU-time deadline counts the computation of the thread that set it, not sleep, and any
+// thread sees it.
+TEST(CpuDeadline, SleepDoesNotCountAndBusyWorkDoes) {
+  Termination term;
+  term.setCpuTimeLimit(0.05);
+  EXPECT_TRUE(term.cpuDeadline());
+  std::this_thread::sleep_for(std::chrono::milliseconds(150));
+  EXPECT_EQ(term.check(), StopReason::None);
+  StopReason seen_elsewhere = StopReason::Deadline;
+  std::thread([&] { seen_elsewhere = term.check(); }).join();
+  EXPECT_EQ(seen_elsewhere, StopReason::None);
+  // Spin until the deadline fires (bounded in wall time, so a broken clock fails, not hangs).
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  volatile std::uint64_t work = 0;
+  while (term.check() == StopReason::None && std::chrono::steady_clock::now() < give_up) {
+    for (int i = 0; i < 10000; ++i) work = work + 1;
+  }
+  EXPECT_EQ(term.check(), StopReason::Deadline);
+  std::thread([&] { seen_elsewhere = term.check(); }).join();
+  EXPECT_EQ(seen_elsewhere, StopReason::Deadline);
+  // A wall-clock limit replaces it, and back.
+  term.setTimeLimit(60);
+  EXPECT_FALSE(term.cpuDeadline());
+  EXPECT_EQ(term.check(), StopReason::None);
+  term.setCpuTimeLimit(0);
+  EXPECT_EQ(term.check(), StopReason::None);
+}
+
 }  // namespace
 }  // namespace mrmp
