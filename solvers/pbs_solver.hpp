@@ -18,10 +18,19 @@
 /// empty-32-32 (medians 270 / 210 / 220 against 305 / 230 / 350) and about as many on room and
 /// maze (94 / 60 against 92 / 54).
 ///
+/// Conflict choice: "conflict" = newest (default) or earliest (PriorityConflict). newest splits a
+/// node on a conflict of the agent planned last along the branch, as the public PBS
+/// (Jiaoyang-Li/PBS) does, so the depth-first search keeps resolving the conflicts its last
+/// replan made; earliest (CBSw/P's rule, PBS's default before) takes the node's first conflict in
+/// time, which jumps between unrelated parts of the plan. benchmarks/peer_table, r = 1, scenario
+/// 1, 10 s of CPU per instance: earliest solved k = 84 on room-32-32-4 and 52 on maze-32-32-2,
+/// newest 120 and 80.
+///
 /// Status: `solved`; `infeasible` only when a goal is unreachable from its start (a proof);
 /// `exhausted` when the depth-first search has backtracked out of every branch (a solution may
 /// still exist: incomplete); `timeout`, `node_limit`, `interrupted` from the Termination.
 
+#include "mrmp/solvers/priority_search.hpp"
 #include "mrmp/solvers/solver.hpp"
 #include "mrmp/solvers/space_time_astar.hpp"
 
@@ -34,6 +43,8 @@ class PbsSolver : public Solver {
   struct Params {
     LowLevelParams low_level{0, LowLevelKind::Auto};  ///< "ll_max_expansions", "low_level"
     bool avoidance_table = true;  ///< "ll_cat": low-level ties by conflicts with lower agents
+    /// "conflict": earliest | newest, the conflict a node is split on (PriorityConflict).
+    PriorityConflict conflict = PriorityConflict::Newest;
     static Params fromList(const ParamList& list);
     ParamList toList() const;
   };

@@ -50,18 +50,24 @@ struct Priorities {
 
 class Search {
  public:
-  Search(const SolveInput& input, PriorityOrder order, const LowLevelParams& ll, bool cat)
+  Search(const SolveInput& input, const PriorityOptions& options)
       : input_(input),
-        order_(order),
-        session_(input, ll),
+        order_(options.order),
+        choice_(options.conflict),
+        session_(input, options.low_level),
         n_(AgentId(input.instance.size())),
-        view_(input.conflicts, input.instance, cat) {}
+        view_(input.conflicts, input.instance, options.avoidance_table) {}
 
   SolveResult run();
 
  private:
-  // Paths of node i, as path indices per agent.
-  void collect(std::uint32_t i, std::vector<std::uint32_t>& path_of) const;
+  // Paths of node i, as path indices per agent; with `recent`, the agents by their last
+  // (re)planning along the branch, the latest first.
+  void collect(std::uint32_t i, std::vector<std::uint32_t>& path_of,
+               std::vector<AgentId>* recent = nullptr) const;
+  // The conflict node i (paths `solution`, agents by recency `recent`) is split on: a, b.
+  std::optional<Conflict> chooseConflict(const Solution& solution,
+                                         const std::vector<AgentId>& recent);
   Priorities prioritiesOf(std::uint32_t i) const;
   // Builds the child of `parent` adding high before low; false when pruned.
   bool expandChild(std::uint32_t parent, const std::vector<std::uint32_t>& parent_paths,
@@ -70,6 +76,7 @@ class Search {
 
   const SolveInput& input_;
   PriorityOrder order_;
+  PriorityConflict choice_;
   SolveSession session_;
   AgentId n_;
   std::vector<Node> nodes_;
@@ -77,16 +84,20 @@ class Search {
   ConstraintTable table_;
   TeamView view_;  // the paths of the node (or child) being worked on
   std::vector<char> mark_;
+  std::vector<Conflict> found_;
 };
 
-void Search::collect(std::uint32_t i, std::vector<std::uint32_t>& path_of) const {
+void Search::collect(std::uint32_t i, std::vector<std::uint32_t>& path_of,
+                     std::vector<AgentId>* recent) const {
   std::vector<char> have(n_, 0);
   path_of.assign(n_, 0);
+  if (recent) recent->clear();
   for (;; i = nodes_[i].parent) {
     for (auto it = nodes_[i].replanned.rbegin(); it != nodes_[i].replanned.rend(); ++it) {
       if (!have[it->first]) {
         have[it->first] = 1;
         path_of[it->first] = it->second;
+        if (recent) recent->push_back(it->first);
       }
     }
     if (nodes_[i].parent == kNoParent) break;
@@ -181,6 +192,26 @@ bool Search::expandChild(std::uint32_t parent, const std::vector<std::uint32_t>&
   return true;
 }
 
+std::optional<Conflict> Search::chooseConflict(const Solution& solution,
+                                               const std::vector<AgentId>& recent) {
+  return session_.timeConflicts([&]() -> std::optional<Conflict> {
+    std::optional<Conflict> first = input_.conflicts.firstConflict(solution);
+    if (!first || choice_ == PriorityConflict::Earliest) return first;
+    for (AgentId a : recent) {
+      found_.clear();
+      input_.conflicts.conflictsWith(solution, a, solution[a], found_);
+      if (found_.empty()) continue;
+      Conflict c = *std::min_element(found_.begin(), found_.end(), earlier);
+      if (c.a != a) {
+        std::swap(c.a, c.b);
+        std::swap(c.place_a, c.place_b);
+      }
+      return c;
+    }
+    return first;
+  });
+}
+
 SolveResult Search::run() {
   const Instance& inst = input_.instance;
   if (!session_.goalsReachable(nullptr)) return session_.finish(SolveStatus::Infeasible);
@@ -238,6 +269,7 @@ SolveResult Search::run() {
   push(0);
 
   std::vector<std::uint32_t> path_of;
+  std::vector<AgentId> recent;
   Solution solution(n_);
   while (!empty()) {
     if (const StopReason why = input_.termination.check(stats.hl_expanded);
@@ -246,16 +278,17 @@ SolveResult Search::run() {
     }
     const std::uint32_t id = pop();
     ++stats.hl_expanded;
-    collect(id, path_of);
+    collect(id, path_of, choice_ == PriorityConflict::Earliest ? nullptr : &recent);
     for (AgentId a = 0; a < n_; ++a) solution[a] = pool_[path_of[a]];
-    const std::optional<Conflict> conflict =
-        session_.timeConflicts([&] { return input_.conflicts.firstConflict(solution); });
+    const std::optional<Conflict> conflict = chooseConflict(solution, recent);
     if (!conflict) return session_.finish(SolveStatus::Solved, std::move(solution));
 
     std::uint32_t children[2];
     int made = 0;
-    const std::pair<AgentId, AgentId> pairs[2] = {{conflict->a, conflict->b},
-                                                  {conflict->b, conflict->a}};
+    // Depth first, of two children of equal cost the second is explored first: for Newest the
+    // one that keeps the recently planned agent (conflict->a) above.
+    std::pair<AgentId, AgentId> pairs[2] = {{conflict->a, conflict->b}, {conflict->b, conflict->a}};
+    if (choice_ == PriorityConflict::Newest) std::swap(pairs[0], pairs[1]);
     for (const auto& [high, low] : pairs) {
       Node child;
       StopReason stop = StopReason::None;
@@ -279,9 +312,8 @@ SolveResult Search::run() {
 
 }  // namespace
 
-SolveResult prioritySearch(const SolveInput& input, PriorityOrder order,
-                           const LowLevelParams& low_level, bool avoidance_table) {
-  Search search(input, order, low_level, avoidance_table);
+SolveResult prioritySearch(const SolveInput& input, const PriorityOptions& options) {
+  Search search(input, options);
   return search.run();
 }
 

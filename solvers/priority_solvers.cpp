@@ -1,5 +1,6 @@
 // CBSw/P and PBS: the two explorations of the shared priority search.
 
+#include "mrmp/error.hpp"
 #include "mrmp/solvers/cbswp_solver.hpp"
 #include "mrmp/solvers/pbs_solver.hpp"
 #include "mrmp/solvers/priority_search.hpp"
@@ -8,10 +9,13 @@
 namespace mrmp {
 namespace {
 
-// Both solvers take the same parameters.
+// The parameters both solvers take; PBS has more (`extra`, read by the caller).
 template <class P>
-P priorityParams(const std::string& solver, const ParamList& list) {
-  rejectUnknown(solver, list, {"ll_max_expansions", "ll_cat", "low_level"});
+P priorityParams(const std::string& solver, const ParamList& list,
+                 const std::vector<std::string>& extra = {}) {
+  std::vector<std::string> known = {"ll_max_expansions", "ll_cat", "low_level"};
+  known.insert(known.end(), extra.begin(), extra.end());
+  rejectUnknown(solver, list, known);
   P p;
   for (const auto& [k, v] : list) {
     if (k == "ll_max_expansions") p.low_level.max_expansions = parseUnsigned(k, v);
@@ -19,6 +23,16 @@ P priorityParams(const std::string& solver, const ParamList& list) {
     if (k == "low_level") p.low_level.kind = parseLowLevel(k, v);
   }
   return p;
+}
+
+PriorityConflict parseConflict(const std::string& key, const std::string& value) {
+  if (value == "earliest") return PriorityConflict::Earliest;
+  if (value == "newest") return PriorityConflict::Newest;
+  throw InputError("parameter '" + key + "': expected earliest or newest, got '" + value + "'");
+}
+
+const char* conflictName(PriorityConflict c) {
+  return c == PriorityConflict::Newest ? "newest" : "earliest";
 }
 
 // "low_level" is listed always where its default is not A* (PBS), otherwise only when set, so
@@ -40,17 +54,32 @@ CbswpSolver::Params CbswpSolver::Params::fromList(const ParamList& list) {
 }
 ParamList CbswpSolver::Params::toList() const { return priorityList(*this); }
 SolveResult CbswpSolver::solve(const SolveInput& input) {
-  return detail::prioritySearch(input, detail::PriorityOrder::BestFirst, params_.low_level,
-                                params_.avoidance_table);
+  detail::PriorityOptions options;
+  options.order = detail::PriorityOrder::BestFirst;
+  options.low_level = params_.low_level;
+  options.avoidance_table = params_.avoidance_table;
+  return detail::prioritySearch(input, options);
 }
 
 PbsSolver::Params PbsSolver::Params::fromList(const ParamList& list) {
-  return priorityParams<Params>("pbs", list);
+  Params p = priorityParams<Params>("pbs", list, {"conflict"});
+  for (const auto& [k, v] : list) {
+    if (k == "conflict") p.conflict = parseConflict(k, v);
+  }
+  return p;
 }
-ParamList PbsSolver::Params::toList() const { return priorityList(*this); }
+ParamList PbsSolver::Params::toList() const {
+  ParamList list = priorityList(*this);
+  list.emplace_back("conflict", conflictName(conflict));
+  return list;
+}
 SolveResult PbsSolver::solve(const SolveInput& input) {
-  return detail::prioritySearch(input, detail::PriorityOrder::DepthFirst, params_.low_level,
-                                params_.avoidance_table);
+  detail::PriorityOptions options;
+  options.order = detail::PriorityOrder::DepthFirst;
+  options.low_level = params_.low_level;
+  options.avoidance_table = params_.avoidance_table;
+  options.conflict = params_.conflict;
+  return detail::prioritySearch(input, options);
 }
 
 }  // namespace mrmp

@@ -1,0 +1,161 @@
+// PBS's parameters: every value gives valid solutions on the solver-contract instances, each one
+// changes the search, they are recorded, and CBSw/P does not take them.
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "brute_force.hpp"
+#include "grid_instances.hpp"
+#include "mrmp/error.hpp"
+#include "mrmp/solvers/solver_registry.hpp"
+#include "mrmp/validate.hpp"
+
+namespace mrmp {
+namespace {
+
+using testing::Cells;
+using testing::gridProblem;
+using testing::parseRows;
+
+// Every value of every PBS parameter added for issue 13, one list each.
+const std::vector<ParamList> kVariants = {
+    {{"conflict", "earliest"}},
+    {{"conflict", "newest"}},
+    {{"conflict", "newest"}, {"low_level", "sipp"}},
+};
+
+SolveResult solveWith(const std::string& solver, const Problem& p, double seconds,
+                      const ParamList& params = {}) {
+  auto s = makeSolver(solver, params);
+  Termination term = Termination::after(seconds);
+  return s->solve(SolveInput{p.instance, *p.conflicts, term, nullptr});
+}
+
+std::string describe(const ParamList& params) {
+  std::string s;
+  for (const auto& [k, v] : params) s += k + "=" + v + " ";
+  return s;
+}
+
+void expectValid(const Problem& p, const SolveResult& r) {
+  const ValidationResult v = validateSolution(p.instance, r.solution, *p.geometry);
+  EXPECT_TRUE(v.valid) << v.violation;
+}
+
+// Ten agents on every third cell of an empty 6 x 6 room, each going to the opposite cell
+// (mirrored through the centre): every path crosses the middle.
+Problem crossingRoom() {
+  std::vector<Cells> cells;
+  for (int a = 0; a < 10; ++a) {
+    const int x = (a * 3) % 6, y = (a * 3) / 6;
+    cells.push_back({x, y, 5 - x, 5 - y});
+  }
+  return gridProblem(GridMap(6, 6), 1, cells);
+}
+
+TEST(PbsParams, EveryValueSolvesThePassingBay) {
+  const GridMap map = parseRows({"......", "@@.@@@"});
+  const Problem p = gridProblem(map, 1, {{0, 0, 5, 0}, {5, 0, 0, 0}});
+  for (const ParamList& params : kVariants) {
+    SCOPED_TRACE(describe(params));
+    const SolveResult r = solveWith("pbs", p, 10, params);
+    ASSERT_TRUE(r.solved()) << toString(r.status);
+    expectValid(p, r);
+    EXPECT_GE(sumOfCosts(r.solution), 12);
+  }
+}
+
+TEST(PbsParams, EveryValueIsValidOnRandomTinyInstances) {
+  // The contract test's random instances (same generator), against the brute-force optimum.
+  std::mt19937_64 rng(2024);
+  int solved = 0;
+  for (int trial = 0; trial < 36; ++trial) {
+    const int r = trial % 3 == 0 ? 2 : 1;
+    const int w = r == 1 ? 5 : 3, h = r == 1 ? 4 : 3;
+    const int agents = r == 1 ? 3 : 2;
+    GridMap map(w, h);
+    for (int k = 0; k < (r == 1 ? 4 : 1); ++k) map.setBlocked(int(rng() % w), int(rng() % h));
+    std::vector<std::pair<int, int>> free_cells;
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) {
+        if (map.passable(x, y)) free_cells.emplace_back(x, y);
+      }
+    }
+    if (int(free_cells.size()) < agents + 1) continue;
+    std::shuffle(free_cells.begin(), free_cells.end(), rng);
+    std::vector<Cells> cells;
+    for (int a = 0; a < agents; ++a) {
+      const auto s = free_cells[a];
+      const auto g = free_cells[(a + 1 + trial % 2) % free_cells.size()];
+      cells.push_back({s.first, s.second, g.first, g.second});
+    }
+    Problem p;
+    try {
+      p = gridProblem(map, r, cells);
+    } catch (const InputError&) {
+      continue;
+    }
+    const auto optimum = testing::bruteForceOptimum(p.instance, *p.geometry);
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    for (const ParamList& params : kVariants) {
+      SCOPED_TRACE(describe(params));
+      const SolveResult res = solveWith("pbs", p, optimum ? 20 : 1, params);
+      if (!optimum) {
+        EXPECT_FALSE(res.solved());
+        continue;
+      }
+      if (!res.solved()) continue;
+      ++solved;
+      expectValid(p, res);
+      EXPECT_GE(sumOfCosts(res.solution), *optimum);
+    }
+  }
+  EXPECT_GE(solved, 40);
+}
+
+TEST(PbsParams, EveryValueIsValidOnACrossingRoom) {
+  const Problem p = crossingRoom();
+  for (const ParamList& params : kVariants) {
+    SCOPED_TRACE(describe(params));
+    const SolveResult r = solveWith("pbs", p, 20, params);
+    ASSERT_TRUE(r.solved()) << toString(r.status);
+    expectValid(p, r);
+  }
+}
+
+TEST(PbsParams, ConflictChoiceChangesTheTree) {
+  const Problem p = crossingRoom();
+  const SolveResult earliest = solveWith("pbs", p, 20, {{"conflict", "earliest"}});
+  const SolveResult newest = solveWith("pbs", p, 20, {{"conflict", "newest"}});
+  ASSERT_TRUE(earliest.solved());
+  ASSERT_TRUE(newest.solved());
+  EXPECT_TRUE(earliest.stats.hl_generated != newest.stats.hl_generated ||
+              earliest.stats.ll_expanded != newest.stats.ll_expanded ||
+              earliest.solution != newest.solution);
+  // The default is newest: the same tree.
+  const SolveResult by_default = solveWith("pbs", p, 20);
+  EXPECT_EQ(by_default.stats.hl_generated, newest.stats.hl_generated);
+  EXPECT_EQ(by_default.stats.ll_expanded, newest.stats.ll_expanded);
+}
+
+TEST(PbsParams, AreRecordedAndChecked) {
+  auto has = [](const ParamList& list, const std::string& k, const std::string& v) {
+    return std::find(list.begin(), list.end(), std::make_pair(k, v)) != list.end();
+  };
+  EXPECT_TRUE(has(makeSolver("pbs")->params(), "conflict", "newest"));
+  EXPECT_TRUE(has(makeSolver("pbs", {{"conflict", "earliest"}})->params(), "conflict", "earliest"));
+  try {
+    makeSolver("pbs", {{"conflict", "latest"}});
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("'conflict'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("'latest'"), std::string::npos) << e.what();
+  }
+  // CBSw/P keeps its parameters (and the parameter text of its result rows).
+  EXPECT_THROW(makeSolver("cbswp", {{"conflict", "newest"}}), InputError);
+  for (const auto& [k, v] : makeSolver("cbswp")->params()) EXPECT_NE(k, "conflict");
+}
+
+}  // namespace
+}  // namespace mrmp
