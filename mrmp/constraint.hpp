@@ -13,15 +13,24 @@ namespace mrmp {
 enum class ConstraintKind : std::uint8_t {
   Vertex,  ///< the agent may not be at vertex `from` at time t
   Edge,    ///< the agent may not start traversing from->to at time t (from == to: wait [t, t+1])
+  /// The agent's arrival at its goal (the start of its final stay) must be later than t: it may
+  /// be at its goal at t, but not have finished by then (target reasoning's length constraint).
+  Length,
+  /// At no time >= t may the agent be at a place (state, wait or edge sub-step) that conflicts
+  /// with agent `other` resting at vertex `from` (target reasoning: `other` at its goal).
+  AvoidResting,
 };
 
-/// Forbids one agent one vertex at one time, or one edge (or wait) started at one time.
+/// Forbids one agent one vertex at one time, or one edge (or wait) started at one time; or, for
+/// target reasoning, bounds its arrival time from below (Length), or keeps it away from another
+/// agent resting at its goal from t on (AvoidResting).
 struct Constraint {
   AgentId agent = 0;
   ConstraintKind kind = ConstraintKind::Vertex;
   VertexId from = kNoVertex;
   VertexId to = kNoVertex;
   Timestep t = 0;
+  AgentId other = 0;  ///< AvoidResting: the resting agent
 };
 
 /// The constraint that removes `place` (a state at integer time t, or a motion over [t, t+1]) from

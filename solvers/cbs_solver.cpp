@@ -1,12 +1,15 @@
 #include "mrmp/solvers/cbs_solver.hpp"
 
 #include <algorithm>
+#include <chrono>
+#include <map>
 #include <memory>
 #include <numeric>
 #include <queue>
 
 #include "mrmp/constraint.hpp"
 #include "mrmp/solvers/cbs_heuristic.hpp"
+#include "mrmp/solvers/reservation.hpp"
 #include "mrmp/solvers/solver_common.hpp"
 #include "mrmp/solvers/team_view.hpp"
 
@@ -20,7 +23,7 @@ CbsSolver::Params CbsSolver::Params::fromList(const ParamList& list, const Param
                                               const std::string& solver) {
   rejectUnknown(solver, list,
                 {"ll_max_expansions", "hl_conflict_ties", "ll_cat", "prioritize_conflicts",
-                 "bypass", "heuristic", "low_level"});
+                 "bypass", "heuristic", "low_level", "target_reasoning"});
   Params p = defaults;
   for (const auto& [k, v] : list) {
     if (k == "ll_max_expansions") p.low_level.max_expansions = parseUnsigned(k, v);
@@ -28,6 +31,7 @@ CbsSolver::Params CbsSolver::Params::fromList(const ParamList& list, const Param
     if (k == "ll_cat") p.avoidance_table = parseBool(k, v);
     if (k == "prioritize_conflicts") p.prioritize_conflicts = parseBool(k, v);
     if (k == "bypass") p.bypass = parseBool(k, v);
+    if (k == "target_reasoning") p.target_reasoning = parseBool(k, v);
     if (k == "heuristic") p.heuristic = parseCbsHeuristic(k, v);
     if (k == "low_level") p.low_level.kind = parseLowLevel(k, v);
   }
@@ -51,6 +55,7 @@ ParamList CbsSolver::Params::toList() const {
   if (prioritize_conflicts) list.emplace_back("prioritize_conflicts", "true");
   if (bypass) list.emplace_back("bypass", "true");
   if (heuristic != CbsHeuristic::None) list.emplace_back("heuristic", toString(heuristic));
+  if (target_reasoning) list.emplace_back("target_reasoning", "true");
   if (low_level.kind != LowLevelKind::AStar) {
     list.emplace_back("low_level", lowLevelName(low_level.kind));
   }
@@ -111,10 +116,43 @@ SolveResult CbsSolver::solve(const SolveInput& input) {
   const bool use_view = params_.avoidance_table && n > 1;
   std::vector<Conflict> found;
 
+  // The low level. Sipp cannot plan under a length constraint (it keeps one arrival per safe
+  // interval, so a pass through the goal before the bound hides a later arrival there): such
+  // tables go to space-time A*, with the same optimal costs.
+  SpaceTimeAStar length_astar(params_.low_level);
+  auto plan = [&](AgentId a, const ConstraintTable& t,
+                  const ConflictAvoidanceTable* avoid) -> LowLevelResult {
+    if (t.earliestArrival() == 0 || session.stopped() != StopReason::None ||
+        resolveLowLevel(params_.low_level.kind, inst.roadmap(a)) != LowLevelKind::Sipp) {
+      return session.plan(a, t, avoid);
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    LowLevelResult r = length_astar.search(inst.roadmap(a), inst.agents[a].start,
+                                           session.distances(a), t, input.termination, avoid);
+    SolveStats& st = session.stats();
+    st.low_level_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    ++st.ll_searches;
+    st.ll_expanded += r.expanded;
+    st.ll_generated += r.generated;
+    return r;
+  };
+  // Target reasoning's "avoid agent b resting at its goal from t on" for agent a: the
+  // reservations of b resting there from time 0, per pair of agents, shifted to t.
+  std::map<std::pair<AgentId, AgentId>, std::vector<Reservation>> resting;
+  auto addConstraint = [&](const Constraint& c, ConstraintTable& t) {
+    if (c.kind != ConstraintKind::AvoidResting) {
+      t.add(c, inst.roadmap(c.agent));
+      return;
+    }
+    auto [it, added] = resting.try_emplace({c.agent, c.other});
+    if (added) restingReservations(input.conflicts, c.agent, c.other, c.from, 0, it->second);
+    addReservations(it->second, t, c.t);
+  };
+
   // Root: every agent on its own shortest path, ties broken away from the agents before it.
   for (AgentId a = 0; a < n; ++a) {
     table.reset(inst.agents[a].goal);
-    LowLevelResult r = session.plan(a, table, use_view ? view.avoidance(a) : nullptr);
+    LowLevelResult r = plan(a, table, use_view ? view.avoidance(a) : nullptr);
     if (r.status != LowLevelStatus::Found) {
       const StopReason why = input.termination.check();
       if (why != StopReason::None) return session.finish(statusFor(why));
@@ -156,7 +194,7 @@ SolveResult CbsSolver::solve(const SolveInput& input) {
   // Agent a's constraints at node i: those of the nodes on the way to the root.
   auto addConstraints = [&](AgentId a, std::uint32_t i, ConstraintTable& t) {
     for (; i != 0; i = nodes[i].parent) {
-      if (nodes[i].constraint.agent == a) t.add(nodes[i].constraint, inst.roadmap(a));
+      if (nodes[i].constraint.agent == a) addConstraint(nodes[i].constraint, t);
     }
   };
   // The paths of node i: for each agent, the latest path given to it on the way to the root
@@ -189,7 +227,7 @@ SolveResult CbsSolver::solve(const SolveInput& input) {
     reasoner = std::make_unique<detail::CbsReasoner>(
         inst, input.conflicts,
         [&](AgentId a) -> const DistanceTable& { return session.distances(a); }, addConstraints,
-        [&](AgentId a, const ConstraintTable& t) { return session.plan(a, t); });
+        [&](AgentId a, const ConstraintTable& t) { return plan(a, t, nullptr); });
   }
   std::vector<std::uint32_t> cnode_of(n);  // each agent's constraint node (cbs_heuristic.hpp)
   std::vector<detail::Cardinality> classes;
@@ -276,19 +314,35 @@ SolveResult CbsSolver::solve(const SolveInput& input) {
       children.clear();
       const Conflict* conflict = choose(node_conflicts);
       const bool motion = conflict->kind == ConflictKind::Motion;
-      const Constraint branches[2] = {
+      Constraint branches[2] = {
           constraintFor(conflict->a, conflict->place_a, motion, conflict->t,
                         inst.roadmap(conflict->a)),
           constraintFor(conflict->b, conflict->place_b, motion, conflict->t,
                         inst.roadmap(conflict->b)),
       };
+      if (params_.target_reasoning) {
+        // A target conflict: one agent (the later to arrive when both are) rests at its goal.
+        // Either its arrival is later than t, or it rests there at every time from t on, and
+        // then the other agent must keep off every place conflicting with it from t on.
+        const Timestep arrive[2] = {arrivalTime(solution[conflict->a]),
+                                    arrivalTime(solution[conflict->b])};
+        const bool rests[2] = {arrive[0] <= conflict->t, arrive[1] <= conflict->t};
+        if (rests[0] || rests[1]) {
+          const int r = rests[0] && (!rests[1] || arrive[0] > arrive[1]) ? 0 : 1;
+          const AgentId resting_agent = branches[r].agent, other = branches[1 - r].agent;
+          const VertexId goal = inst.agents[resting_agent].goal;
+          branches[r] = Constraint{resting_agent, ConstraintKind::Length, goal, goal, conflict->t};
+          branches[1 - r] = Constraint{
+              other, ConstraintKind::AvoidResting, goal, kNoVertex, conflict->t, resting_agent};
+        }
+      }
       for (const Constraint& c : branches) {
         const AgentId a = c.agent;
         table.reset(inst.agents[a].goal);
-        table.add(c, inst.roadmap(a));
+        addConstraint(c, table);
         addConstraints(a, id, table);
         if (use_view) view.suspend(a);
-        LowLevelResult r = session.plan(a, table, use_view ? view.avoidance(a) : nullptr);
+        LowLevelResult r = plan(a, table, use_view ? view.avoidance(a) : nullptr);
         if (use_view) view.resume(a);
         if (r.status == LowLevelStatus::Stopped) {
           return session.finish(statusFor(input.termination.check()));

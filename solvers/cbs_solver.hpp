@@ -48,12 +48,26 @@
 ///   one of its agents arrive later. h is computed when a node is first taken from the open
 ///   list; a node whose f rises goes back (children start from their parent's f, which is
 ///   admissible as their solutions are a subset of the parent's).
+/// - "target_reasoning" (Li, Harabor, Stuckey, Koenig, Ma, "Pairwise symmetry reasoning for
+///   multi-agent path finding search", AIJ 2021), under our conflict model: a conflict at t (a
+///   state at t, or motions over [t, t+1]) is a target conflict when one agent, b, is resting at
+///   its goal then (its arrival time <= t; when both are, b is the one that arrived later, and
+///   on equal arrivals the conflict's second agent). It splits into "b arrives after t" (a
+///   length constraint: ConstraintTable::requireArrivalAfter, b may still pass or wait at its
+///   goal at t) and "a is at no place conflicting with b resting at its goal, at any time >= t"
+///   (every state, wait and edge sub-step of a's roadmap that the conflict checker says
+///   conflicts with b at its goal, forbidden from t on, as restingReservations in
+///   solvers/reservation.hpp gives them); every solution has one or the other. The first branch
+///   always raises b's cost, and the second forbids a superset of a's ordinary constraint, so the
+///   MDD classification (which sees b's side as cardinal, b being alone at its goal after its
+///   arrival) and the heuristics stay admissible; the WDG's two-agent CBS keeps ordinary
+///   splitting. Low-level searches under a length constraint run space-time A* even with
+///   low_level=sipp (Sipp keeps one arrival per safe interval, so it cannot tell an arrival at
+///   the goal before the bound from one after it).
 ///
 /// Not implemented: disjoint splitting (Li et al. 2019: with conflicts between different places,
 /// the positive constraint "a must be at place_a" does not imply that b must avoid place_b, so
-/// each branch must carry the other agent's whole set of conflicting places - not done), target
-/// reasoning (Li et al. 2021: its length constraints need a conflict at an agent's goal after its
-/// arrival, plus a low level that can plan with "stay off the goal until t" - left out), and
+/// each branch must carry the other agent's whole set of conflicting places - not done), and
 /// rectangle / corridor symmetry reasoning, which is specific to 4-connected unit grids with
 /// vertex and swap conflicts, not our roadmaps and footprint conflicts.
 ///
@@ -107,6 +121,7 @@ class CbsSolver : public Solver {
     bool prioritize_conflicts = false;            ///< "prioritize_conflicts": cardinal first
     bool bypass = false;                          ///< "bypass": adopt equal-cost better paths
     CbsHeuristic heuristic = CbsHeuristic::None;  ///< "heuristic": none, cg, dg or wdg
+    bool target_reasoning = false;                ///< "target_reasoning": length constraints
 
     /// Reads key/value pairs; throws InputError for an unknown key or a bad value.
     static Params fromList(const ParamList& list);

@@ -9,6 +9,7 @@ void ConstraintTable::reset(VertexId goal) {
   goal_ = goal;
   last_time_ = -1;
   goal_last_ = -1;
+  earliest_arrival_ = 0;
   goal_blocked_ = false;
   permanent_.clear();
   timed_.clear();
@@ -41,9 +42,19 @@ void ConstraintTable::forbidVertexFrom(VertexId v, Timestep t) { insert(kVertex,
 void ConstraintTable::forbidEdgeFrom(EdgeId e, Timestep t) { insert(kEdge, e, t, true); }
 void ConstraintTable::forbidWaitFrom(VertexId v, Timestep t) { insert(kWait, v, t, true); }
 
+void ConstraintTable::requireArrivalAfter(Timestep t) {
+  if (t < 0) return;
+  earliest_arrival_ = std::max(earliest_arrival_, t + 1);
+  last_time_ = std::max(last_time_, t);
+}
+
 void ConstraintTable::add(const Constraint& c, const Roadmap& roadmap) {
   if (c.kind == ConstraintKind::Vertex) {
     forbidVertex(c.from, c.t);
+  } else if (c.kind == ConstraintKind::Length) {
+    requireArrivalAfter(c.t);
+  } else if (c.kind == ConstraintKind::AvoidResting) {
+    throw std::invalid_argument("ConstraintTable: an avoid-resting constraint needs the conflicts");
   } else if (c.from == c.to) {
     forbidWait(c.from, c.t);
   } else {

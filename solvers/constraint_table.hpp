@@ -2,6 +2,7 @@
 /// \file
 /// What one low-level search may not do: CBS constraints and reservations of other agents.
 
+#include <algorithm>
 #include <cstdint>
 
 #include "mrmp/constraint.hpp"
@@ -38,7 +39,17 @@ class ConstraintTable {
   void forbidEdgeFrom(EdgeId e, Timestep t);
   /// Forbids waiting at v over [t', t'+1] for every t' >= t.
   void forbidWaitFrom(VertexId v, Timestep t);
-  /// Adds a CBS constraint (of this table's agent) on `roadmap`.
+  /// Requires the agent's arrival at its goal (the time its final stay there begins) to be
+  /// later than t, without forbidding anything: the agent may pass through, or wait at, its
+  /// goal at or before t, but not stay there for good from t on (a length constraint of target
+  /// reasoning). Raises goalFreeFrom() to t + 1 and lastTime() to t. Honoured by SpaceTimeAStar
+  /// and Mdd (whose goal tests require the arrival, not merely the presence at the goal, to be
+  /// at least goalFreeFrom()); not by Sipp, whose safe intervals keep one arrival each.
+  void requireArrivalAfter(Timestep t);
+  /// Adds a CBS constraint (of this table's agent) on `roadmap`: a vertex, edge or wait
+  /// constraint, or a length constraint (requireArrivalAfter). Throws std::invalid_argument for
+  /// an edge constraint on a non-edge and for ConstraintKind::AvoidResting, which needs the
+  /// conflict model (addResting in reservation.hpp).
   void add(const Constraint& c, const Roadmap& roadmap);
 
   /// Whether being at v at time t is forbidden.
@@ -51,9 +62,15 @@ class ConstraintTable {
   /// Latest time mentioned by any entry (-1 when empty): from lastTime() + 1 on, every query
   /// answers the same at every time.
   Timestep lastTime() const noexcept { return last_time_; }
-  /// Earliest time from which the agent may stay at its goal forever (kNever if never).
-  Timestep goalFreeFrom() const noexcept { return goal_blocked_ ? kNever : goal_last_ + 1; }
-  /// Whether the table has no entries.
+  /// Earliest time from which the agent may stay at its goal forever (kNever if never): after
+  /// the entries at its goal and no earlier than earliestArrival(). A path's arrival time must
+  /// be at least this.
+  Timestep goalFreeFrom() const noexcept {
+    return goal_blocked_ ? kNever : std::max(goal_last_ + 1, earliest_arrival_);
+  }
+  /// The earliest arrival the length constraints allow (0 without any).
+  Timestep earliestArrival() const noexcept { return earliest_arrival_; }
+  /// Whether the table has no entries (length constraints do not count).
   bool empty() const noexcept { return timed_.empty() && permanent_.empty(); }
   /// Number of entries.
   std::size_t size() const noexcept { return timed_.size() + permanent_.size(); }
@@ -94,6 +111,7 @@ class ConstraintTable {
   VertexId goal_;
   Timestep last_time_ = -1;
   Timestep goal_last_ = -1;
+  Timestep earliest_arrival_ = 0;
   bool goal_blocked_ = false;
   detail::FlatMap64 permanent_;  // key -> earliest time
   detail::FlatMap64 timed_;      // timed keys

@@ -44,8 +44,10 @@ Mdd::Mdd(const Roadmap& roadmap, VertexId start, const DistanceTable& distances,
       const std::uint32_t i = layer[t][k];
       const VertexId v = states[i].vertex;
       const auto first = std::uint32_t(arcs.size());
-      if (t + 1 + distances[v] <= cost && !table.waitForbidden(v, t) &&
-          !table.vertexForbidden(v, t + 1)) {
+      // No wait into the goal at `cost`: such a path would arrive earlier (which only a length
+      // constraint, ConstraintTable::requireArrivalAfter, can forbid).
+      if (t + 1 + distances[v] <= cost && !(v == goal_ && t + 1 == cost) &&
+          !table.waitForbidden(v, t) && !table.vertexForbidden(v, t + 1)) {
         const std::uint32_t to = get(v, t + 1);
         arcs.push_back(Arc{to, kNoEdge});
       }

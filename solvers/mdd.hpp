@@ -16,7 +16,9 @@ namespace mrmp {
 /// The MDD of an agent (Sharon et al., "The increasing cost tree search for optimal multi-agent
 /// pathfinding", AIJ 2013; used by ICBS, Boyarski et al., IJCAI 2015): the (vertex, time) states
 /// and the moves between them that lie on some path from the start at time 0 to the goal at
-/// time `cost()` respecting a ConstraintTable, staying at the goal afterwards.
+/// time `cost()` respecting a ConstraintTable, staying at the goal afterwards. Every path
+/// arrives at `cost()` (it does not wait at the goal into it), so length constraints
+/// (ConstraintTable::goalFreeFrom() <= cost()) and permanent entries are respected.
 ///
 /// Edges may last several timesteps: an arc of the diagram then spans several time levels, and
 /// the agent is inside the edge at the levels in between. A level therefore has places (as in

@@ -33,26 +33,33 @@ void reservationsFor(const ConflictChecker& conflicts, AgentId self, AgentId oth
     conflicts.conflictingMotions(other, cursor.motionAt(t), self, places);
     emit(places, true, false, t, out);
   }
-  const Place rest = vertexPlace(path.back().vertex);
-  places.clear();
-  conflicts.conflictingStates(other, rest, self, places);
-  emit(places, false, true, end, out);
-  places.clear();
-  conflicts.conflictingMotions(other, rest, self, places);
-  emit(places, true, true, end, out);
+  restingReservations(conflicts, self, other, path.back().vertex, end, out);
 }
 
-void addReservations(const std::vector<Reservation>& reservations, ConstraintTable& table) {
+void restingReservations(const ConflictChecker& conflicts, AgentId self, AgentId other, VertexId at,
+                         Timestep from, std::vector<Reservation>& out) {
+  const Place rest = vertexPlace(at);
+  std::vector<Place> places;
+  conflicts.conflictingStates(other, rest, self, places);
+  emit(places, false, true, from, out);
+  places.clear();
+  conflicts.conflictingMotions(other, rest, self, places);
+  emit(places, true, true, from, out);
+}
+
+void addReservations(const std::vector<Reservation>& reservations, ConstraintTable& table,
+                     Timestep shift) {
   for (const Reservation& r : reservations) {
+    const Timestep t = r.t + shift;
     switch (r.kind) {
       case Reservation::Kind::Vertex:
-        r.permanent ? table.forbidVertexFrom(r.id, r.t) : table.forbidVertex(r.id, r.t);
+        r.permanent ? table.forbidVertexFrom(r.id, t) : table.forbidVertex(r.id, t);
         break;
       case Reservation::Kind::Edge:
-        r.permanent ? table.forbidEdgeFrom(r.id, r.t) : table.forbidEdge(r.id, r.t);
+        r.permanent ? table.forbidEdgeFrom(r.id, t) : table.forbidEdge(r.id, t);
         break;
       case Reservation::Kind::Wait:
-        r.permanent ? table.forbidWaitFrom(r.id, r.t) : table.forbidWait(r.id, r.t);
+        r.permanent ? table.forbidWaitFrom(r.id, t) : table.forbidWait(r.id, t);
         break;
     }
   }

@@ -28,7 +28,15 @@ struct Reservation {
 void reservationsFor(const ConflictChecker& conflicts, AgentId self, AgentId other,
                      const Roadmap& other_roadmap, const Path& path, std::vector<Reservation>& out);
 
-/// Adds reservations to a constraint table.
-void addReservations(const std::vector<Reservation>& reservations, ConstraintTable& table);
+/// Everything agent `self` must avoid at every time >= `from` so as not to collide with agent
+/// `other` resting at vertex `at` of its roadmap: permanent reservations of the states and
+/// motions of self's roadmap that conflict with it (what reservationsFor adds after a path's
+/// end). Appends to `out`.
+void restingReservations(const ConflictChecker& conflicts, AgentId self, AgentId other, VertexId at,
+                         Timestep from, std::vector<Reservation>& out);
+
+/// Adds reservations to a constraint table, each `shift` timesteps later.
+void addReservations(const std::vector<Reservation>& reservations, ConstraintTable& table,
+                     Timestep shift = 0);
 
 }  // namespace mrmp

@@ -34,13 +34,21 @@ LowLevelResult SpaceTimeAStar::search(const Roadmap& roadmap, VertexId start,
   nodes_.clear();
   open_.clear();
   seen_.clear();
-  auto key = [&](VertexId v, Timestep t) {
-    return (std::uint64_t(v) << 32) | std::uint32_t(std::min(t, merge_time));
+  // With a length constraint, a state at the goal reached by waiting there is not a goal (the
+  // arrival is the start of the wait), so it is kept apart from the goal reached by a move.
+  const bool length = table.earliestArrival() > 0;
+  auto key = [&](VertexId v, Timestep t, bool waited = false) {
+    const std::uint64_t held = length && waited && v == goal ? std::uint64_t(1) << 63 : 0;
+    return held | (std::uint64_t(v) << 32) | std::uint32_t(std::min(t, merge_time));
+  };
+  auto waited = [&](const Node& n) {
+    return length && n.parent != std::uint32_t(-1) && nodes_[n.parent].vertex == n.vertex;
   };
   auto heuristic = [&](VertexId v, Timestep t) { return std::max(distances[v], goal_free - t); };
   auto push = [&](VertexId v, Timestep t, std::uint32_t parent, std::uint32_t conflicts) {
     const auto id = static_cast<std::uint32_t>(nodes_.size());
-    auto [slot, added] = seen_.insert(key(v, t), id);
+    auto [slot, added] = seen_.insert(
+        key(v, t, length && parent != std::uint32_t(-1) && nodes_[parent].vertex == v), id);
     if (!added) {
       // Seen before: keep the earlier arrival (merged states), then the fewer conflicts.
       const Node& old = nodes_[*slot];
@@ -62,7 +70,7 @@ LowLevelResult SpaceTimeAStar::search(const Roadmap& roadmap, VertexId start,
     const OpenEntry top = open_.back();
     open_.pop_back();
     const Node node = nodes_[top.node];
-    if (*seen_.find(key(node.vertex, node.time)) != top.node) continue;  // superseded
+    if (*seen_.find(key(node.vertex, node.time, waited(node))) != top.node) continue;  // superseded
     closed_[top.node] = 1;
     ++result.expanded;
     if ((result.expanded & 1023) == 0 && termination.check() != StopReason::None) {
@@ -73,7 +81,7 @@ LowLevelResult SpaceTimeAStar::search(const Roadmap& roadmap, VertexId start,
       result.status = LowLevelStatus::ExpansionLimit;
       return result;
     }
-    if (node.vertex == goal && node.time >= goal_free) {
+    if (node.vertex == goal && node.time >= goal_free && !waited(node)) {
       for (std::uint32_t i = top.node; i != std::uint32_t(-1); i = nodes_[i].parent) {
         result.path.push_back(PathStep{nodes_[i].vertex, nodes_[i].time});
       }

@@ -6,5 +6,6 @@ mrmp_add_test(solvers_termination_test SOURCES termination_test.cpp LIBS mrmp::e
 mrmp_add_test(solvers_sipp_test SOURCES sipp_test.cpp LIBS mrmp::roadmaps mrmp::solvers)
 mrmp_add_test(solvers_mdd_test SOURCES mdd_test.cpp LIBS mrmp::solvers)
 mrmp_add_test(solvers_cbs_improvements_test SOURCES cbs_improvements_test.cpp LIBS mrmp::envs mrmp::solvers)
+mrmp_add_test(solvers_cbs_target_test SOURCES cbs_target_test.cpp LIBS mrmp::envs mrmp::solvers)
 mrmp_add_test(solvers_low_level_test SOURCES low_level_test.cpp LIBS mrmp::envs mrmp::solvers)
 mrmp_add_test(solvers_pbs_params_test SOURCES pbs_params_test.cpp LIBS mrmp::envs mrmp::solvers)

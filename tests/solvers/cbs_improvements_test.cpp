@@ -1,7 +1,8 @@
-// CBS's improvements (conflict prioritisation, bypass, CG/DG/WDG heuristics) and "cbsh": optimal
-// costs equal to vanilla CBS on random instances of every representation (grids at r = 1 and
-// 2, a PRM with edges of several timesteps), solutions checked by the independent validator,
-// fewer constraint-tree nodes where the improvements must help, and the vertex cover.
+// CBS's improvements (conflict prioritisation, bypass, CG/DG/WDG heuristics, target reasoning)
+// and "cbsh": optimal costs equal to vanilla CBS on random instances of every representation
+// (grids at r = 1, 2 and 4, a PRM with edges of several timesteps), solutions checked by the
+// independent validator, fewer constraint-tree nodes where the improvements must help, and the
+// vertex cover.
 
 #include <gtest/gtest.h>
 
@@ -71,7 +72,12 @@ std::vector<Variant> variants() {
           {"cbs", {{"prioritize_conflicts", "true"}, {"bypass", "true"}, {"heuristic", "cg"}}},
           {"cbs", {{"heuristic", "wdg"}}},
           {"cbs", {{"prioritize_conflicts", "true"}, {"bypass", "true"}, {"heuristic", "dg"}}},
-          {"cbsh", {}}};
+          {"cbsh", {}},
+          {"cbs", {{"target_reasoning", "true"}}},
+          {"cbs", {{"target_reasoning", "true"}, {"low_level", "sipp"}}},
+          {"cbs", {{"target_reasoning", "true"}, {"prioritize_conflicts", "true"}}},
+          {"cbs", {{"target_reasoning", "true"}, {"bypass", "true"}, {"heuristic", "cg"}}},
+          {"cbsh", {{"target_reasoning", "true"}}}};
 }
 
 std::string describe(const Variant& v) {
@@ -140,6 +146,15 @@ TEST(CbsImprovements, OptimalOnRandomGridsAtResolutionTwo) {
       12, 30, 4, 4, 2, 3,
       [](const GridMap& m, const std::vector<Cells>& c, int) { return gridProblem(m, 2, c); });
   EXPECT_GE(compared, 15);
+}
+
+TEST(CbsImprovements, OptimalOnRandomGridsAtResolutionFour) {
+  // At r = 4 an agent's footprint covers several vertices around it, so a resting agent blocks
+  // a neighbourhood of its goal (target reasoning's second branch forbids all of it).
+  const int compared = compareOnRandomInstances(
+      14, 20, 4, 3, 1, 3,
+      [](const GridMap& m, const std::vector<Cells>& c, int) { return gridProblem(m, 4, c); });
+  EXPECT_GE(compared, 8);
 }
 
 TEST(CbsImprovements, OptimalOnASmallPrmWithLongEdges) {
