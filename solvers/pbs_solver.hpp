@@ -23,8 +23,17 @@
 /// (Jiaoyang-Li/PBS) does, so the depth-first search keeps resolving the conflicts its last
 /// replan made; earliest (CBSw/P's rule, PBS's default before) takes the node's first conflict in
 /// time, which jumps between unrelated parts of the plan. benchmarks/peer_table, r = 1, scenario
-/// 1, 10 s of CPU per instance: earliest solved k = 84 on room-32-32-4 and 52 on maze-32-32-2,
-/// newest 120 and 80.
+/// 1, 10 s of CPU per instance, eager siblings: earliest solved k = 84 on room-32-32-4 and 52 on
+/// maze-32-32-2, newest 120 and 80.
+///
+/// Children: "siblings" = lazy (default) or eager. eager generates both children and explores
+/// the cheaper first (the paper's and the public PBS's rule); lazy generates only the child that
+/// keeps the conflict's recently planned agent above the other (newest; with earliest the one
+/// that replans the conflict's first agent) and its sibling only if the search backtracks to it.
+/// Same measurement, conflict = newest: lazy solved 120 on room and 92 on maze (eager 120, 80);
+/// on the instances both solved it spent 0.2-0.5x the CPU time and expanded about half the
+/// nodes (maze k = 80: 1.2 s and 121 nodes against 6.2 s and 263), for sums of costs 5 % higher
+/// (room scenario 1, k <= 120); random-32-32-10 scenario 1 at 30 s: 350 against 300.
 ///
 /// Status: `solved`; `infeasible` only when a goal is unreachable from its start (a proof);
 /// `exhausted` when the depth-first search has backtracked out of every branch (a solution may
@@ -45,6 +54,9 @@ class PbsSolver : public Solver {
     bool avoidance_table = true;  ///< "ll_cat": low-level ties by conflicts with lower agents
     /// "conflict": earliest | newest, the conflict a node is split on (PriorityConflict).
     PriorityConflict conflict = PriorityConflict::Newest;
+    /// "siblings": eager (both children, the cheaper explored first) | lazy (the child explored
+    /// first alone, its sibling generated on backtracking; detail::PriorityOptions).
+    bool lazy_siblings = true;
     static Params fromList(const ParamList& list);
     ParamList toList() const;
   };

@@ -54,6 +54,7 @@ class Search {
       : input_(input),
         order_(options.order),
         choice_(options.conflict),
+        lazy_(options.order == PriorityOrder::DepthFirst && options.lazy_siblings),
         session_(input, options.low_level),
         n_(AgentId(input.instance.size())),
         view_(input.conflicts, input.instance, options.avoidance_table) {}
@@ -77,6 +78,7 @@ class Search {
   const SolveInput& input_;
   PriorityOrder order_;
   PriorityConflict choice_;
+  bool lazy_;
   SolveSession session_;
   AgentId n_;
   std::vector<Node> nodes_;
@@ -245,13 +247,19 @@ SolveResult Search::run() {
       return node < o.node;
     }
   };
-  std::priority_queue<Entry> open;   // best-first
-  std::vector<std::uint32_t> stack;  // depth-first
+  // Depth first: a node, or (lazy siblings) a child of `node` not generated yet.
+  struct Item {
+    std::uint32_t node;
+    AgentId high = 0, low = 0;
+    bool pending = false;
+  };
+  std::priority_queue<Entry> open;  // best-first
+  std::vector<Item> stack;          // depth-first
   auto push = [&](std::uint32_t id) {
     if (order_ == PriorityOrder::BestFirst) {
       open.push({nodes_[id].cost, id});
     } else {
-      stack.push_back(id);
+      stack.push_back({id});
     }
   };
   auto empty = [&] { return order_ == PriorityOrder::BestFirst ? open.empty() : stack.empty(); };
@@ -261,7 +269,7 @@ SolveResult Search::run() {
       id = open.top().node;
       open.pop();
     } else {
-      id = stack.back();
+      id = stack.back().node;
       stack.pop_back();
     }
     return id;
@@ -276,7 +284,24 @@ SolveResult Search::run() {
         why != StopReason::None) {
       return session_.finish(statusFor(why));
     }
-    const std::uint32_t id = pop();
+    std::uint32_t id;
+    if (order_ == PriorityOrder::DepthFirst && stack.back().pending) {
+      // Backtracking to a sibling left for later: generate it, then expand it.
+      const Item item = stack.back();
+      stack.pop_back();
+      collect(item.node, path_of);
+      Node child;
+      StopReason stop = StopReason::None;
+      if (!expandChild(item.node, path_of, item.high, item.low, child, stop)) {
+        if (stop != StopReason::None) return session_.finish(statusFor(stop));
+        continue;
+      }
+      nodes_.push_back(std::move(child));
+      ++stats.hl_generated;
+      id = std::uint32_t(nodes_.size() - 1);
+    } else {
+      id = pop();
+    }
     ++stats.hl_expanded;
     collect(id, path_of, choice_ == PriorityConflict::Earliest ? nullptr : &recent);
     for (AgentId a = 0; a < n_; ++a) solution[a] = pool_[path_of[a]];
@@ -289,7 +314,22 @@ SolveResult Search::run() {
     // one that keeps the recently planned agent (conflict->a) above.
     std::pair<AgentId, AgentId> pairs[2] = {{conflict->a, conflict->b}, {conflict->b, conflict->a}};
     if (choice_ == PriorityConflict::Newest) std::swap(pairs[0], pairs[1]);
-    for (const auto& [high, low] : pairs) {
+    if (lazy_) {
+      // The preferred child alone; its sibling is generated only when backtracking reaches it.
+      Node child;
+      StopReason stop = StopReason::None;
+      const bool first = expandChild(id, path_of, pairs[1].first, pairs[1].second, child, stop);
+      if (stop != StopReason::None) return session_.finish(statusFor(stop));
+      if (first) {
+        stack.push_back({id, pairs[0].first, pairs[0].second, true});
+        nodes_.push_back(std::move(child));
+        ++stats.hl_generated;
+        push(std::uint32_t(nodes_.size() - 1));
+        continue;
+      }
+    }
+    for (int k = 0; k < (lazy_ ? 1 : 2); ++k) {  // lazy: the preferred child failed
+      const auto [high, low] = pairs[k];
       Node child;
       StopReason stop = StopReason::None;
       if (!expandChild(id, path_of, high, low, child, stop)) {

@@ -32,6 +32,10 @@ struct PriorityOptions {
   LowLevelParams low_level;
   bool avoidance_table = true;  ///< low-level ties by conflicts with the agents not above
   PriorityConflict conflict = PriorityConflict::Earliest;
+  /// Depth first only: generate the child explored first alone (for Newest the one keeping the
+  /// recently planned agent above, else the one replanning the conflict's first agent), its
+  /// sibling only when the search backtracks to it, instead of both children, cheaper first.
+  bool lazy_siblings = false;
 };
 
 /// Runs the priority search. A node holds a set of priority pairs and one path per agent. Its

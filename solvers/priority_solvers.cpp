@@ -62,15 +62,22 @@ SolveResult CbswpSolver::solve(const SolveInput& input) {
 }
 
 PbsSolver::Params PbsSolver::Params::fromList(const ParamList& list) {
-  Params p = priorityParams<Params>("pbs", list, {"conflict"});
+  Params p = priorityParams<Params>("pbs", list, {"conflict", "siblings"});
   for (const auto& [k, v] : list) {
     if (k == "conflict") p.conflict = parseConflict(k, v);
+    if (k == "siblings") {
+      if (v != "eager" && v != "lazy") {
+        throw InputError("parameter '" + k + "': expected eager or lazy, got '" + v + "'");
+      }
+      p.lazy_siblings = v == "lazy";
+    }
   }
   return p;
 }
 ParamList PbsSolver::Params::toList() const {
   ParamList list = priorityList(*this);
   list.emplace_back("conflict", conflictName(conflict));
+  list.emplace_back("siblings", lazy_siblings ? "lazy" : "eager");
   return list;
 }
 SolveResult PbsSolver::solve(const SolveInput& input) {
@@ -79,6 +86,7 @@ SolveResult PbsSolver::solve(const SolveInput& input) {
   options.low_level = params_.low_level;
   options.avoidance_table = params_.avoidance_table;
   options.conflict = params_.conflict;
+  options.lazy_siblings = params_.lazy_siblings;
   return detail::prioritySearch(input, options);
 }
 

@@ -20,9 +20,11 @@ using testing::parseRows;
 
 // Every value of every PBS parameter added for issue 13, one list each.
 const std::vector<ParamList> kVariants = {
-    {{"conflict", "earliest"}},
-    {{"conflict", "newest"}},
-    {{"conflict", "newest"}, {"low_level", "sipp"}},
+    {{"conflict", "earliest"}, {"siblings", "eager"}},
+    {{"conflict", "earliest"}, {"siblings", "lazy"}},
+    {{"conflict", "newest"}, {"siblings", "eager"}},
+    {{"conflict", "newest"}, {"siblings", "lazy"}},
+    {{"conflict", "newest"}, {"siblings", "lazy"}, {"low_level", "sipp"}},
 };
 
 SolveResult solveWith(const std::string& solver, const Problem& p, double seconds,
@@ -126,17 +128,42 @@ TEST(PbsParams, EveryValueIsValidOnACrossingRoom) {
 
 TEST(PbsParams, ConflictChoiceChangesTheTree) {
   const Problem p = crossingRoom();
-  const SolveResult earliest = solveWith("pbs", p, 20, {{"conflict", "earliest"}});
-  const SolveResult newest = solveWith("pbs", p, 20, {{"conflict", "newest"}});
-  ASSERT_TRUE(earliest.solved());
-  ASSERT_TRUE(newest.solved());
-  EXPECT_TRUE(earliest.stats.hl_generated != newest.stats.hl_generated ||
-              earliest.stats.ll_expanded != newest.stats.ll_expanded ||
-              earliest.solution != newest.solution);
-  // The default is newest: the same tree.
+  for (const char* siblings : {"eager", "lazy"}) {
+    SCOPED_TRACE(siblings);
+    const SolveResult earliest =
+        solveWith("pbs", p, 20, {{"conflict", "earliest"}, {"siblings", siblings}});
+    const SolveResult newest =
+        solveWith("pbs", p, 20, {{"conflict", "newest"}, {"siblings", siblings}});
+    ASSERT_TRUE(earliest.solved());
+    ASSERT_TRUE(newest.solved());
+    EXPECT_TRUE(earliest.stats.hl_generated != newest.stats.hl_generated ||
+                earliest.stats.ll_expanded != newest.stats.ll_expanded ||
+                earliest.solution != newest.solution);
+  }
+}
+
+TEST(PbsParams, LazySiblingsGenerateOneChildAtATime) {
+  const Problem p = crossingRoom();
+  const SolveResult eager = solveWith("pbs", p, 20, {{"siblings", "eager"}});
+  const SolveResult lazy = solveWith("pbs", p, 20, {{"siblings", "lazy"}});
+  ASSERT_TRUE(eager.solved());
+  ASSERT_TRUE(lazy.solved());
+  // Eager: two children per expansion but for pruned ones; lazy: one, and a sibling only when
+  // the search comes back to it (every generated node but the last is expanded, or pruned).
+  EXPECT_GT(eager.stats.hl_generated, eager.stats.hl_expanded + 1);
+  EXPECT_LE(lazy.stats.hl_generated, lazy.stats.hl_expanded);
+  EXPECT_NE(eager.stats.ll_expanded, lazy.stats.ll_expanded);
+}
+
+TEST(PbsParams, DefaultsAreTheDocumentedValues) {
+  const Problem p = crossingRoom();
   const SolveResult by_default = solveWith("pbs", p, 20);
-  EXPECT_EQ(by_default.stats.hl_generated, newest.stats.hl_generated);
-  EXPECT_EQ(by_default.stats.ll_expanded, newest.stats.ll_expanded);
+  const SolveResult expl = solveWith(
+      "pbs", p, 20, {{"conflict", "newest"}, {"siblings", "lazy"}, {"low_level", "auto"}});
+  ASSERT_TRUE(by_default.solved());
+  EXPECT_EQ(by_default.stats.hl_generated, expl.stats.hl_generated);
+  EXPECT_EQ(by_default.stats.ll_expanded, expl.stats.ll_expanded);
+  EXPECT_EQ(by_default.solution, expl.solution);
 }
 
 TEST(PbsParams, AreRecordedAndChecked) {
@@ -144,6 +171,9 @@ TEST(PbsParams, AreRecordedAndChecked) {
     return std::find(list.begin(), list.end(), std::make_pair(k, v)) != list.end();
   };
   EXPECT_TRUE(has(makeSolver("pbs")->params(), "conflict", "newest"));
+  EXPECT_TRUE(has(makeSolver("pbs")->params(), "siblings", "lazy"));
+  EXPECT_TRUE(has(makeSolver("pbs", {{"siblings", "eager"}})->params(), "siblings", "eager"));
+  EXPECT_THROW(makeSolver("pbs", {{"siblings", "both"}}), InputError);
   EXPECT_TRUE(has(makeSolver("pbs", {{"conflict", "earliest"}})->params(), "conflict", "earliest"));
   try {
     makeSolver("pbs", {{"conflict", "latest"}});
@@ -154,7 +184,11 @@ TEST(PbsParams, AreRecordedAndChecked) {
   }
   // CBSw/P keeps its parameters (and the parameter text of its result rows).
   EXPECT_THROW(makeSolver("cbswp", {{"conflict", "newest"}}), InputError);
-  for (const auto& [k, v] : makeSolver("cbswp")->params()) EXPECT_NE(k, "conflict");
+  EXPECT_THROW(makeSolver("cbswp", {{"siblings", "lazy"}}), InputError);
+  for (const auto& [k, v] : makeSolver("cbswp")->params()) {
+    EXPECT_NE(k, "conflict");
+    EXPECT_NE(k, "siblings");
+  }
 }
 
 }  // namespace
