@@ -3,7 +3,7 @@
 // study's reported time and cost.
 //
 // Usage: study_sample [--reference DIR] [--movingai DIR] [--time-limit S] [--filter TEXT]
-//                     [--csv OUT.csv] [--params KEY=VALUE,...]
+//                     [--csv OUT.csv] [--params KEY=VALUE,...] [--repeat N]
 // Defaults: ../shared/reference and ../shared/benchmarks/movingai next to the repository,
 // 60 s. `--filter` keeps rows whose "map,resolution,algorithm" contains TEXT, the algorithm
 // named as in the registry (e.g. "room-32-32-4,2," or ",4,cbswp"). Prints the median time ratio
@@ -11,8 +11,16 @@
 // limit, any cost mismatch (CBS must equal the study's optimum; CBSw/P must not be below it), and
 // the peak memory of the process, and how many solved instances took longer than the study did.
 // `--params` passes solver parameters to every solver (e.g. "low_level=sipp").
+//
+// Times: each instance's wall time (SolveStats::runtime_s) and the solving thread's CPU time
+// over the same solve; on a shared machine a solve of a few milliseconds can lose more than
+// its own length to other processes, so instances slower than the study are counted by both.
+// `--repeat N` (default 1) solves each instance N times and keeps the least wall time and the
+// least CPU time (the searches are deterministic: every run finds the same solution).
 
 #include <sys/resource.h>
+
+#include <ctime>
 
 #include <algorithm>
 #include <filesystem>
@@ -48,6 +56,13 @@ std::vector<Row> readRows(const fs::path& file) {
   return rows;
 }
 
+// CPU time of the calling thread, in seconds.
+double threadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
+
 double median(std::vector<double> v) {
   if (v.empty()) return 0;
   std::sort(v.begin(), v.end());
@@ -61,11 +76,12 @@ int main(int argc, char** argv) {
   fs::path reference = repo.parent_path() / "shared" / "reference";
   fs::path movingai = repo.parent_path() / "shared" / "benchmarks" / "movingai";
   double limit = 60;
+  int repeat = 1;
   std::string filter, csv;
   mrmp::ParamList params;
   const char* help =
       "usage: study_sample [--reference DIR] [--movingai DIR] [--time-limit S] [--filter TEXT] "
-      "[--csv OUT.csv] [--params KEY=VALUE,...]\n";
+      "[--csv OUT.csv] [--params KEY=VALUE,...] [--repeat N]\n";
   for (int i = 1; i < argc; i += 2) {
     const std::string k = argv[i];
     if (k == "-h" || k == "--help") {
@@ -87,7 +103,13 @@ int main(int argc, char** argv) {
       filter = v;
     else if (k == "--csv")
       csv = v;
-    else if (k == "--params") {
+    else if (k == "--repeat") {
+      repeat = std::stoi(v);
+      if (repeat < 1) {
+        std::cerr << "study_sample: --repeat: expected a count of at least 1, got '" << v << "'\n";
+        return 2;
+      }
+    } else if (k == "--params") {
       std::size_t from = 0;
       while (from <= v.size()) {
         const std::size_t comma = std::min(v.find(',', from), v.size());
@@ -115,7 +137,7 @@ int main(int argc, char** argv) {
     if (!csv.empty()) {
       out.open(csv);
       out << "map_name,resolution,scenario,algorithm,agents,study_time,study_cost,status,time,"
-             "cost,ratio,hl_expanded\n";
+             "cost,ratio,hl_expanded,cpu_time,ll_expanded\n";
     }
     std::map<std::pair<std::string, int>, std::shared_ptr<const mrmp::ProblemSetting>> settings;
     std::map<std::string, std::vector<double>> ratios;
@@ -123,7 +145,7 @@ int main(int argc, char** argv) {
     std::vector<std::string> unsolved, mismatched;
     double worst_time = 0;
     std::string worst;
-    int runs = 0, slower = 0;
+    int runs = 0, slower = 0, slower_cpu = 0;
     for (const Row& row : rows) {
       const std::string key = row.map + "," + std::to_string(row.r) + "," + row.algorithm;
       if (!filter.empty() && key.find(filter) == std::string::npos) continue;
@@ -140,8 +162,18 @@ int main(int argc, char** argv) {
               .string());
       const mrmp::Problem p = mrmp::buildGridProblem(setting, scen, row.agents);
       auto solver = mrmp::makeSolver(row.algorithm, params);
-      const mrmp::Termination term = mrmp::Termination::after(limit);
-      const mrmp::SolveResult res = solver->solve({p.instance, *p.conflicts, term, nullptr});
+      mrmp::SolveResult res;
+      double cpu = 0;
+      for (int k = 0; k < repeat; ++k) {
+        const mrmp::Termination term = mrmp::Termination::after(limit);
+        const double cpu0 = threadCpuSeconds();
+        mrmp::SolveResult again = solver->solve({p.instance, *p.conflicts, term, nullptr});
+        const double used = threadCpuSeconds() - cpu0;
+        if (k == 0 || used < cpu) cpu = used;
+        if (k > 0) again.stats.runtime_s = std::min(again.stats.runtime_s, res.stats.runtime_s);
+        res = std::move(again);
+        if (!res.solved()) break;  // a limit reached once is not retried
+      }
       ++runs;
       const std::string name = key + ", scenario " + std::to_string(row.scenario) + ", " +
                                std::to_string(row.agents) + " agents (study " +
@@ -163,6 +195,7 @@ int main(int argc, char** argv) {
         }
         ratio = row.time / std::max(res.stats.runtime_s, 1e-6);
         if (res.stats.runtime_s > row.time) ++slower;
+        if (cpu > row.time) ++slower_cpu;
         ratios[row.algorithm].push_back(ratio);
         all.push_back(ratio);
       }
@@ -174,13 +207,14 @@ int main(int argc, char** argv) {
         out << row.map << "," << row.r << "," << row.scenario << "," << row.algorithm << ","
             << row.agents << "," << row.time << "," << row.cost << "," << mrmp::toString(res.status)
             << "," << res.stats.runtime_s << "," << cost << "," << ratio << ","
-            << res.stats.hl_expanded << "\n";
+            << res.stats.hl_expanded << "," << cpu << "," << res.stats.ll_expanded << "\n";
       }
     }
     rusage usage{};
     getrusage(RUSAGE_SELF, &usage);
     std::cout << std::fixed << std::setprecision(1) << runs << " instances, time limit " << limit
-              << " s\n";
+              << " s" << (repeat > 1 ? ", best of " + std::to_string(repeat) + " runs each" : "")
+              << "\n";
     for (const auto& [alg, v] : ratios) {
       std::cout << "  " << alg << ": " << v.size() << " solved, median speed-up over the study "
                 << median(v) << "x\n";
@@ -188,7 +222,8 @@ int main(int argc, char** argv) {
     std::cout << "  all: median speed-up " << median(all) << "x\n"
               << "  slowest instance: " << std::setprecision(3) << worst_time << " s, " << worst
               << "\n"
-              << "  solved but slower than the study: " << slower << "\n"
+              << "  solved but slower than the study: " << slower << " (by CPU time: " << slower_cpu
+              << ")\n"
               << "  not solved within the limit: " << unsolved.size() << "\n";
     for (const auto& u : unsolved) std::cout << "    " << u << "\n";
     std::cout << "  cost mismatches or invalid plans: " << mismatched.size() << "\n";
