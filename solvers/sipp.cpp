@@ -8,19 +8,18 @@ namespace {
 constexpr std::uint32_t kNone = std::uint32_t(-1);
 constexpr Timestep kUnbounded = kNever;
 
-// Keys as in ConstraintTable: kind (2 bits) | id (30 bits).
-std::uint32_t entryKey(ConstraintTable::EntryKind kind, std::uint32_t id) noexcept {
-  return (std::uint32_t(kind) << 30) | id;
-}
-
-// Smaller f, fewer conflicts, closer to the goal, earlier arrival (g = f - h), later node.
+// Smaller f, fewer conflicts, then the earliest time the goal could be reached ignoring the
+// table (arrival + distance), closer to the goal, earlier arrival, later node.
 struct OpenOrder {
   template <class E>
   bool operator()(const E& a, const E& b) const noexcept {
     if (a.f != b.f) return a.f > b.f;
     if (a.conflicts != b.conflicts) return a.conflicts > b.conflicts;
+    if (a.time + a.distance != b.time + b.distance) {
+      return a.time + a.distance > b.time + b.distance;
+    }
     if (a.distance != b.distance) return a.distance > b.distance;
-    if (a.f - a.h != b.f - b.h) return a.f - a.h > b.f - b.h;
+    if (a.time != b.time) return a.time > b.time;
     return a.node < b.node;
   }
 };
@@ -31,51 +30,54 @@ std::uint32_t saturate(std::uint64_t c) noexcept {
 
 }  // namespace
 
-void Sipp::indexTable(const ConstraintTable& table) {
-  // Per kind|id a list of times, built in one pass (no sort of the whole table: most of its
+void Sipp::indexTable(const Roadmap& roadmap, const ConstraintTable& table) {
+  // Per kind and id a list of times, built in one pass (no sort of the whole table: most of its
   // entries are never looked at); a list is sorted when its vertex or edge is first needed.
-  timed_head_.clear();
+  const std::size_t sizes[3] = {roadmap.numVertices(), roadmap.numEdges(), roadmap.numVertices()};
+  for (int k = 0; k < 3; ++k) {
+    for (std::uint32_t id : touched_[k]) entries_[k][id] = Entries{};
+    touched_[k].clear();
+  }
   links_.clear();
-  permanent_.clear();
+  sorted_.clear();
   table.forEachEntry([&](ConstraintTable::EntryKind kind, std::uint32_t id, Timestep t, bool perm) {
-    const std::uint32_t k = entryKey(kind, id);
+    const int k = int(kind);
+    if (id >= sizes[k]) return;  // not on this roadmap: never asked
+    if (entries_[k].size() < sizes[k]) entries_[k].resize(sizes[k]);  // first entry of kind k
+    Entries& e = entries_[k][id];
+    if (e.head == kNone && e.permanent == kUnbounded) touched_[k].push_back(id);
     if (perm) {
-      permanent_.insert(k, std::uint32_t(t));
+      e.permanent = std::min(e.permanent, t);
       return;
     }
-    const auto index = std::uint32_t(links_.size());
-    auto [head, added] = timed_head_.insert(k, index);
-    links_.push_back(Link{t, added ? kNone : *head});
-    *head = index;
+    links_.push_back(Link{t, e.head});
+    e.head = std::uint32_t(links_.size() - 1);
   });
 }
 
-void Sipp::timedOf(std::uint32_t key, std::vector<Timestep>& out) const {
-  out.clear();
-  if (const std::uint32_t* head = timed_head_.find(key)) {
-    for (std::uint32_t i = *head; i != kNone; i = links_[i].next) out.push_back(links_[i].t);
-    std::sort(out.begin(), out.end());
-  }
-}
-
-Timestep Sipp::permanentFrom(std::uint32_t key) const {
-  if (permanent_.empty()) return kUnbounded;
-  const std::uint32_t* from = permanent_.find(key);
-  return from ? Timestep(*from) : kUnbounded;
+void Sipp::sortedTimes(Entries& e) {
+  if (e.sorted_begin != kNone || e.head == kNone) return;  // sorted, or none (never cached)
+  e.sorted_begin = std::uint32_t(sorted_.size());
+  for (std::uint32_t i = e.head; i != kNone; i = links_[i].next) sorted_.push_back(links_[i].t);
+  e.sorted_end = std::uint32_t(sorted_.size());
+  std::sort(sorted_.begin() + e.sorted_begin, sorted_.end());
 }
 
 Sipp::Span Sipp::intervalsOf(VertexId v) {
-  auto [slot, added] = span_of_.insert(v, std::uint32_t(spans_.size()));
-  if (!added) return spans_[*slot];
+  std::uint32_t& slot = span_of_[v];
+  if (slot != kNone) return spans_[slot];
+  slot = std::uint32_t(spans_.size());
   using Kind = ConstraintTable::EntryKind;
-  timedOf(entryKey(Kind::Vertex, v), vertex_times_);
-  timedOf(entryKey(Kind::Wait, v), wait_times_);
-  const Timestep* iv = vertex_times_.data();
-  const Timestep* const tv_end = iv + vertex_times_.size();
-  const Timestep* iw = wait_times_.data();
-  const Timestep* const tw_end = iw + wait_times_.size();
-  const long long pv = permanentFrom(entryKey(Kind::Vertex, v));
-  const long long pw = permanentFrom(entryKey(Kind::Wait, v));
+  Entries& ev = entriesOf(int(Kind::Vertex), v);
+  Entries& ew = entriesOf(int(Kind::Wait), v);
+  sortedTimes(ev);
+  sortedTimes(ew);
+  const Timestep* iv = sortedBegin(ev);
+  const Timestep* const tv_end = sortedEnd(ev);
+  const Timestep* iw = sortedBegin(ew);
+  const Timestep* const tw_end = sortedEnd(ew);
+  const long long pv = ev.permanent;
+  const long long pw = ew.permanent;
   const long long unbounded = kUnbounded;
   const auto first = std::uint32_t(intervals_.size());
   auto emit = [&](long long lo, long long hi, bool can_wait) {
@@ -121,7 +123,8 @@ Sipp::Span Sipp::intervalsOf(VertexId v) {
     });
     std::sort(cuts_.begin(), cuts_.end());
     cuts_.erase(std::unique(cuts_.begin(), cuts_.end()), cuts_.end());
-    std::vector<Interval> split;
+    std::vector<Interval>& split = split_;
+    split.clear();
     for (std::size_t i = first; i < intervals_.size(); ++i) {
       Interval in = intervals_[i];
       if (in.can_wait) {
@@ -141,22 +144,26 @@ Sipp::Span Sipp::intervalsOf(VertexId v) {
   }
   const Span span{first, std::uint32_t(intervals_.size())};
   spans_.push_back(span);
+  span_vertex_.push_back(v);
   return span;
 }
 
 Timestep Sipp::earliestDeparture(EdgeId e, Timestep from, Timestep to) {
   if (from > to) return kNever;
-  if (!table_->edgeForbidden(e, from)) return from;
-  const std::uint32_t key = entryKey(ConstraintTable::EntryKind::Edge, e);
-  const Timestep perm = permanentFrom(key);
-  timedOf(key, edge_times_);
-  auto it = std::lower_bound(edge_times_.begin(), edge_times_.end(), from);
+  constexpr int kEdge = int(ConstraintTable::EntryKind::Edge);
+  if (touched_[kEdge].empty()) return from;  // no edge entries (and no cache misses for them)
+  Entries& entries = entries_[kEdge][e];
+  if (from >= entries.permanent) return kNever;
+  if (entries.head == kNone) return from;
+  sortedTimes(entries);
+  const Timestep* const end = sortedEnd(entries);
+  const Timestep* it = std::lower_bound(sortedBegin(entries), end, from);
   Timestep t = from;
-  while (t < perm && it != edge_times_.end() && *it == t) {
+  while (t < entries.permanent && it != end && *it == t) {
     ++t;
     ++it;
   }
-  return t < perm && t <= to ? t : kNever;
+  return t < entries.permanent && t <= to ? t : kNever;
 }
 
 LowLevelResult Sipp::search(const Roadmap& roadmap, VertexId start, const DistanceTable& distances,
@@ -171,8 +178,10 @@ LowLevelResult Sipp::search(const Roadmap& roadmap, VertexId start, const Distan
   table_ = &table;
   avoid_ = avoid;
   horizon_ = std::max(table.lastTime(), avoid ? avoid->lastTime() : -1) + 1;
-  indexTable(table);
-  span_of_.clear();
+  indexTable(roadmap, table);
+  if (span_of_.size() < roadmap.numVertices()) span_of_.resize(roadmap.numVertices(), kNone);
+  for (VertexId v : span_vertex_) span_of_[v] = kNone;
+  span_vertex_.clear();
   spans_.clear();
   intervals_.clear();
   best_.clear();
@@ -180,6 +189,13 @@ LowLevelResult Sipp::search(const Roadmap& roadmap, VertexId start, const Distan
   closed_.clear();
   open_.clear();
 
+  // The goal rule at generation: a goal state whose cost is the f of the state being expanded,
+  // with no more conflicts than it, is what the search would return (no open state leads to a
+  // cheaper path, or to one as cheap with fewer conflicts: f and conflicts never decrease along
+  // a path), so the search stops there instead of expanding the rest of the plateau first.
+  std::uint32_t early_goal = kNone;
+  Timestep expanding_f = -1;
+  std::uint32_t expanding_conflicts = 0;
   auto push = [&](VertexId v, EdgeId edge, Timestep t, std::uint32_t interval, std::uint32_t parent,
                   std::uint32_t conflicts) {
     if (interval >= best_.size()) best_.resize(intervals_.size(), kNone);
@@ -195,9 +211,29 @@ LowLevelResult Sipp::search(const Roadmap& roadmap, VertexId start, const Distan
     nodes_.push_back(Node{v, edge, t, interval, parent, conflicts});
     closed_.push_back(0);
     const Timestep h = std::max(distances[v], goal_free - t);
-    open_.push_back(OpenEntry{t + h, conflicts, distances[v], h, id});
+    if (v == goal && t >= goal_free && t + h == expanding_f && conflicts <= expanding_conflicts) {
+      early_goal = id;
+    }
+    open_.push_back(OpenEntry{t + h, conflicts, distances[v], t, id});
     std::push_heap(open_.begin(), open_.end(), OpenOrder{});
     ++result.generated;
+  };
+
+  auto finish = [&](std::uint32_t last) {
+    chain_.clear();
+    for (std::uint32_t i = last; i != kNone; i = nodes_[i].parent) chain_.push_back(i);
+    std::reverse(chain_.begin(), chain_.end());
+    result.path.push_back(PathStep{start, 0});
+    for (std::size_t k = 1; k < chain_.size(); ++k) {
+      const Node& from = nodes_[chain_[k - 1]];
+      const Node& to = nodes_[chain_[k]];
+      const Timestep leave = to.edge == kNoEdge ? to.time : to.time - roadmap.duration(to.edge);
+      for (Timestep s = from.time + 1; s <= leave; ++s) result.path.push_back({from.vertex, s});
+      if (to.edge != kNoEdge) result.path.push_back({to.vertex, to.time});
+    }
+    trimTrailingWaits(result.path);
+    result.status = LowLevelStatus::Found;
+    return result;
   };
 
   push(start, kNoEdge, 0, intervalsOf(start).begin, kNone, 0);
@@ -219,22 +255,9 @@ LowLevelResult Sipp::search(const Roadmap& roadmap, VertexId start, const Distan
     }
     const VertexId v = node.vertex;
     const Timestep t0 = node.time;
-    if (v == goal && t0 >= goal_free) {
-      std::vector<std::uint32_t> chain;
-      for (std::uint32_t i = top.node; i != kNone; i = nodes_[i].parent) chain.push_back(i);
-      std::reverse(chain.begin(), chain.end());
-      result.path.push_back(PathStep{start, 0});
-      for (std::size_t k = 1; k < chain.size(); ++k) {
-        const Node& from = nodes_[chain[k - 1]];
-        const Node& to = nodes_[chain[k]];
-        const Timestep leave = to.edge == kNoEdge ? to.time : to.time - roadmap.duration(to.edge);
-        for (Timestep s = from.time + 1; s <= leave; ++s) result.path.push_back({from.vertex, s});
-        if (to.edge != kNoEdge) result.path.push_back({to.vertex, to.time});
-      }
-      trimTrailingWaits(result.path);
-      result.status = LowLevelStatus::Found;
-      return result;
-    }
+    expanding_f = top.f;
+    expanding_conflicts = top.conflicts;
+    if (v == goal && t0 >= goal_free) return finish(top.node);
     const Interval in = intervals_[node.interval];
     const Timestep leave_by = in.can_wait ? in.hi : t0;
     const std::uint64_t c0 = node.conflicts;
@@ -268,6 +291,7 @@ LowLevelResult Sipp::search(const Roadmap& roadmap, VertexId start, const Distan
         push(u, e, t + d, j, top.node, saturate(c));
       }
     }
+    if (early_goal != kNone) return finish(early_goal);
   }
   return result;
 }

@@ -10,7 +10,6 @@
 #include "mrmp/roadmap.hpp"
 #include "mrmp/solvers/conflict_avoidance_table.hpp"
 #include "mrmp/solvers/constraint_table.hpp"
-#include "mrmp/solvers/detail/flat_hash.hpp"
 #include "mrmp/solvers/distance_table.hpp"
 #include "mrmp/solvers/space_time_astar.hpp"
 #include "mrmp/termination.hpp"
@@ -44,14 +43,21 @@ namespace mrmp {
 /// Tie-breaking: with an avoidance table, intervals are further split wherever its counts at
 /// the vertex change (SIPPS's soft intervals; consecutive pieces are joined by waiting), and a
 /// state carries the conflicts counted along its waits and moves; among states of equal f the
-/// fewer conflicts go first, then the one closer to the goal (its distance, ignoring time),
-/// then the earlier arrival, then the newer. On a plateau of equal f (an agent waiting for its
-/// goal: f is the goal's free time for every state that can still make it) this dives towards
-/// the goal, as SpaceTimeAStar's "deeper first" does, instead of sweeping the plateau by time.
-/// Unlike SpaceTimeAStar this does
-/// not always find the path with the fewest conflicts among the optimal ones (an edge's soft
-/// conflicts at the earliest departure are not traded for a later departure inside the same
-/// interval); costs are unaffected.
+/// fewer conflicts go first, then the smaller arrival + distance to the goal (the earliest the
+/// goal could be reached from there, ignoring the table), then the closer to the goal, then the
+/// earlier arrival, then the newer. The states of a state's earlier arrival have smaller
+/// arrival + distance than its later arrival (the distances are consistent), so earlier
+/// arrivals tend to come first and few expanded states are reopened: a plateau without a path
+/// (the goal taken by another agent just when this one could enter it) takes a fraction of the
+/// expansions that ordering by distance alone took (which re-expanded its states several times
+/// each as earlier arrivals turned up). A goal state generated at the f and the conflicts of the
+/// state being expanded ends the search at once (nothing left can be cheaper, or as cheap with
+/// fewer conflicts), so on a plateau where the agent waits for its goal (f is the goal's free time
+/// for every state that can still make it) the search stops at the first state along a
+/// shortest path from which it can wait and then enter the goal, instead of sweeping the
+/// plateau by time. Unlike SpaceTimeAStar this does not always find the path with the fewest
+/// conflicts among the optimal ones (an edge's soft conflicts at the earliest departure are not
+/// traded for a later departure inside the same interval); costs are unaffected.
 ///
 /// Deadlines and stop flags are checked every 256 expansions; LowLevelParams::max_expansions
 /// bounds the expansions. One object can run many searches; it keeps its buffers.
@@ -87,13 +93,36 @@ class Sipp {
     Timestep f;
     std::uint32_t conflicts;
     Timestep distance;  // to the goal, ignoring time
-    Timestep h;
+    Timestep time;      // the arrival
     std::uint32_t node;
   };
 
-  void indexTable(const ConstraintTable& table);
-  void timedOf(std::uint32_t key, std::vector<Timestep>& out) const;
-  Timestep permanentFrom(std::uint32_t key) const;
+  // A vertex's, edge's or wait's entries in the table: the latest of its timed entries (a list
+  // through links_), the first time of its permanent one, and its timed entries sorted, once
+  // needed (a range of sorted_; only ids with timed entries are sorted, so an id's range is
+  // reset with its entries).
+  struct Entries {
+    std::uint32_t head = std::uint32_t(-1);
+    Timestep permanent = kNever;
+    std::uint32_t sorted_begin = std::uint32_t(-1), sorted_end = 0;
+  };
+  struct Link {
+    Timestep t;
+    std::uint32_t next;
+  };
+
+  void indexTable(const Roadmap& roadmap, const ConstraintTable& table);
+  // The entries of id (of kind k); the arrays grow only when the table has entries of a kind.
+  Entries& entriesOf(int k, std::uint32_t id) noexcept {
+    return id < entries_[k].size() ? entries_[k][id] : no_entries_;
+  }
+  void sortedTimes(Entries& entries);
+  const Timestep* sortedBegin(const Entries& e) const noexcept {
+    return sorted_.data() + (e.head == std::uint32_t(-1) ? 0 : e.sorted_begin);
+  }
+  const Timestep* sortedEnd(const Entries& e) const noexcept {
+    return sorted_.data() + (e.head == std::uint32_t(-1) ? 0 : e.sorted_end);
+  }
   Span intervalsOf(VertexId v);
   Timestep earliestDeparture(EdgeId e, Timestep from, Timestep to);
 
@@ -101,22 +130,24 @@ class Sipp {
   const ConstraintTable* table_ = nullptr;
   const ConflictAvoidanceTable* avoid_ = nullptr;
   Timestep horizon_ = 0;  // from here on nothing depends on time
-  struct Link {
-    Timestep t;
-    std::uint32_t next;
-  };
-  detail::FlatMap64 timed_head_;  // kind|id -> its latest entry in links_
-  std::vector<Link> links_;       // the table's timed entries, one list per kind|id
-  std::vector<Timestep> vertex_times_, wait_times_, edge_times_;
-  detail::FlatMap64 permanent_;  // kind|id -> first time
-  detail::FlatMap64 span_of_;    // vertex -> index into spans_
+  // Per kind (ConstraintTable::EntryKind) and id, dense over the roadmap's vertices or edges;
+  // touched_ lists the ids whose entries are not the defaults, to reset them.
+  std::vector<Entries> entries_[3];
+  Entries no_entries_;  // of every id beyond an array (never changed: it has no timed entries)
+  std::vector<std::uint32_t> touched_[3];
+  std::vector<Link> links_;             // the table's timed entries, one list per kind and id
+  std::vector<Timestep> sorted_;        // sorted timed entries of the ids that needed them
+  std::vector<std::uint32_t> span_of_;  // vertex -> index into spans_, or none
+  std::vector<VertexId> span_vertex_;   // spans_[i] is span_vertex_[i]'s
   std::vector<Span> spans_;
   std::vector<Interval> intervals_;
+  std::vector<Interval> split_;
   std::vector<std::uint32_t> best_;  // interval -> its current node
   std::vector<Node> nodes_;
   std::vector<char> closed_;
   std::vector<OpenEntry> open_;
   std::vector<Timestep> cuts_;
+  std::vector<std::uint32_t> chain_;
 };
 
 }  // namespace mrmp

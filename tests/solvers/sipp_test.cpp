@@ -157,11 +157,13 @@ struct Tally {
 };
 
 // Runs `queries` random queries on `r`, comparing SIPP with A*; counts the outcomes in `tally`.
+// `shared`: the SIPP object to run them with (a new one when null).
 void compareOn(const Roadmap& r, std::uint64_t seed, int queries, const std::string& label,
-               Tally& tally) {
+               Tally& tally, Sipp* shared = nullptr) {
   Rng rng(seed);
   SpaceTimeAStar astar;
-  Sipp sipp;
+  Sipp own;
+  Sipp& sipp = shared ? *shared : own;
   ConstraintTable table;
   ConflictAvoidanceTable cat;
   const int n = int(r.numVertices());
@@ -212,6 +214,27 @@ TEST(Sipp, SameCostAsSpaceTimeAStarOnHybridGrids) {
     EXPECT_GT(total.found, 100) << "r=" << r;
     EXPECT_GT(total.no_path, 5) << "r=" << r;
   }
+}
+
+// One object keeps its buffers from search to search (per vertex and edge of the last roadmaps
+// searched): queries alternating between roadmaps of different sizes, each with its own table,
+// get the same costs as A* and respect their own tables only.
+TEST(Sipp, OneObjectServesQueriesOnRoadmapsOfDifferentSizes) {
+  Rng rng(7);
+  std::vector<HybridGridRoadmap> grids;
+  for (int r : {4, 1, 2}) {
+    HybridGridParams params;
+    params.resolution = r;
+    grids.push_back(buildHybridGridRoadmap(randomMap(rng, r == 1 ? 12 : 7, 7, 0.1), params));
+  }
+  Sipp sipp;
+  Tally total;
+  for (int round = 0; round < 40; ++round) {
+    const std::size_t g = std::size_t(uniform(rng, 0, 2));
+    compareOn(*grids[g].roadmap, 300 + round, 3,
+              "round " + std::to_string(round) + " grid " + std::to_string(g), total, &sipp);
+  }
+  EXPECT_GT(total.found, 60);
 }
 
 TEST(Sipp, SameCostAsSpaceTimeAStarOnPrmRoadmapsWithLongEdges) {
