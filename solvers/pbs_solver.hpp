@@ -54,9 +54,8 @@ class PbsSolver : public Solver {
     bool avoidance_table = true;  ///< "ll_cat": low-level ties by conflicts with lower agents
     /// "conflict": earliest | newest, the conflict a node is split on (PriorityConflict).
     PriorityConflict conflict = PriorityConflict::Newest;
-    /// "siblings": eager (both children, the cheaper explored first) | lazy (the child explored
-    /// first alone, its sibling generated on backtracking; detail::PriorityOptions).
-    bool lazy_siblings = true;
+    /// "siblings": eager | lazy | cost, which children an expansion makes (PrioritySiblings).
+    PrioritySiblings siblings = PrioritySiblings::Lazy;
     static Params fromList(const ParamList& list);
     ParamList toList() const;
   };

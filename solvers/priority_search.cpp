@@ -54,7 +54,8 @@ class Search {
       : input_(input),
         order_(options.order),
         choice_(options.conflict),
-        lazy_(options.order == PriorityOrder::DepthFirst && options.lazy_siblings),
+        siblings_(options.order == PriorityOrder::DepthFirst ? options.siblings
+                                                             : PrioritySiblings::Eager),
         session_(input, options.low_level),
         n_(AgentId(input.instance.size())),
         view_(input.conflicts, input.instance, options.avoidance_table) {}
@@ -78,7 +79,7 @@ class Search {
   const SolveInput& input_;
   PriorityOrder order_;
   PriorityConflict choice_;
-  bool lazy_;
+  PrioritySiblings siblings_;
   SolveSession session_;
   AgentId n_;
   std::vector<Node> nodes_;
@@ -314,21 +315,27 @@ SolveResult Search::run() {
     // one that keeps the recently planned agent (conflict->a) above.
     std::pair<AgentId, AgentId> pairs[2] = {{conflict->a, conflict->b}, {conflict->b, conflict->a}};
     if (choice_ == PriorityConflict::Newest) std::swap(pairs[0], pairs[1]);
-    if (lazy_) {
-      // The preferred child alone; its sibling is generated only when backtracking reaches it.
+    const bool one_first = siblings_ != PrioritySiblings::Eager;
+    if (one_first) {
+      // The preferred child first; its sibling is left for backtracking when allowed.
       Node child;
       StopReason stop = StopReason::None;
       const bool first = expandChild(id, path_of, pairs[1].first, pairs[1].second, child, stop);
       if (stop != StopReason::None) return session_.finish(statusFor(stop));
-      if (first) {
+      if (first && (siblings_ == PrioritySiblings::Lazy || child.cost <= nodes_[id].cost)) {
         stack.push_back({id, pairs[0].first, pairs[0].second, true});
         nodes_.push_back(std::move(child));
         ++stats.hl_generated;
         push(std::uint32_t(nodes_.size() - 1));
         continue;
       }
+      if (first) {
+        nodes_.push_back(std::move(child));
+        children[made++] = std::uint32_t(nodes_.size() - 1);
+        ++stats.hl_generated;
+      }
     }
-    for (int k = 0; k < (lazy_ ? 1 : 2); ++k) {  // lazy: the preferred child failed
+    for (int k = 0; k < (one_first ? 1 : 2); ++k) {  // one_first: the sibling, now
       const auto [high, low] = pairs[k];
       Node child;
       StopReason stop = StopReason::None;
@@ -340,6 +347,7 @@ SolveResult Search::run() {
       children[made++] = std::uint32_t(nodes_.size() - 1);
       ++stats.hl_generated;
     }
+    if (one_first && made == 2) std::swap(children[0], children[1]);  // as Eager made them
     if (order_ == PriorityOrder::DepthFirst && made == 2 &&
         nodes_[children[0]].cost < nodes_[children[1]].cost) {
       std::swap(children[0], children[1]);  // the cheaper child is explored first

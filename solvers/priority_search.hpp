@@ -16,6 +16,19 @@ enum class PriorityConflict : std::uint8_t {
   Newest,
 };
 
+/// Which children of a priority-tree node are generated when it is expanded, depth first
+/// (PbsSolver::Params::siblings). The preferred child is the one explored first on equal costs:
+/// for PriorityConflict::Newest the one keeping the recently planned agent above, else the one
+/// replanning the conflict's first agent.
+enum class PrioritySiblings : std::uint8_t {
+  Eager,  ///< both children; the cheaper is explored first
+  Lazy,   ///< the preferred child alone; its sibling only when the search backtracks to it
+  /// The preferred child alone while it costs no more than its parent (then Eager would explore
+  /// it first too, but for a cheaper sibling), else both as Eager: Eager's choices, fewer
+  /// children made.
+  Cost,
+};
+
 }  // namespace mrmp
 
 namespace mrmp::detail {
@@ -32,10 +45,7 @@ struct PriorityOptions {
   LowLevelParams low_level;
   bool avoidance_table = true;  ///< low-level ties by conflicts with the agents not above
   PriorityConflict conflict = PriorityConflict::Earliest;
-  /// Depth first only: generate the child explored first alone (for Newest the one keeping the
-  /// recently planned agent above, else the one replanning the conflict's first agent), its
-  /// sibling only when the search backtracks to it, instead of both children, cheaper first.
-  bool lazy_siblings = false;
+  PrioritySiblings siblings = PrioritySiblings::Eager;  ///< depth first only
 };
 
 /// Runs the priority search. A node holds a set of priority pairs and one path per agent. Its

@@ -47,6 +47,25 @@ ParamList priorityList(const P& p) {
   return list;
 }
 
+PrioritySiblings parseSiblings(const std::string& key, const std::string& value) {
+  if (value == "eager") return PrioritySiblings::Eager;
+  if (value == "lazy") return PrioritySiblings::Lazy;
+  if (value == "cost") return PrioritySiblings::Cost;
+  throw InputError("parameter '" + key + "': expected eager, lazy or cost, got '" + value + "'");
+}
+
+const char* siblingsName(PrioritySiblings s) {
+  switch (s) {
+    case PrioritySiblings::Lazy:
+      return "lazy";
+    case PrioritySiblings::Cost:
+      return "cost";
+    case PrioritySiblings::Eager:
+      break;
+  }
+  return "eager";
+}
+
 }  // namespace
 
 CbswpSolver::Params CbswpSolver::Params::fromList(const ParamList& list) {
@@ -65,19 +84,14 @@ PbsSolver::Params PbsSolver::Params::fromList(const ParamList& list) {
   Params p = priorityParams<Params>("pbs", list, {"conflict", "siblings"});
   for (const auto& [k, v] : list) {
     if (k == "conflict") p.conflict = parseConflict(k, v);
-    if (k == "siblings") {
-      if (v != "eager" && v != "lazy") {
-        throw InputError("parameter '" + k + "': expected eager or lazy, got '" + v + "'");
-      }
-      p.lazy_siblings = v == "lazy";
-    }
+    if (k == "siblings") p.siblings = parseSiblings(k, v);
   }
   return p;
 }
 ParamList PbsSolver::Params::toList() const {
   ParamList list = priorityList(*this);
   list.emplace_back("conflict", conflictName(conflict));
-  list.emplace_back("siblings", lazy_siblings ? "lazy" : "eager");
+  list.emplace_back("siblings", siblingsName(siblings));
   return list;
 }
 SolveResult PbsSolver::solve(const SolveInput& input) {
@@ -86,7 +100,7 @@ SolveResult PbsSolver::solve(const SolveInput& input) {
   options.low_level = params_.low_level;
   options.avoidance_table = params_.avoidance_table;
   options.conflict = params_.conflict;
-  options.lazy_siblings = params_.lazy_siblings;
+  options.siblings = params_.siblings;
   return detail::prioritySearch(input, options);
 }
 

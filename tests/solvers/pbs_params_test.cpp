@@ -24,6 +24,8 @@ const std::vector<ParamList> kVariants = {
     {{"conflict", "earliest"}, {"siblings", "lazy"}},
     {{"conflict", "newest"}, {"siblings", "eager"}},
     {{"conflict", "newest"}, {"siblings", "lazy"}},
+    {{"conflict", "earliest"}, {"siblings", "cost"}},
+    {{"conflict", "newest"}, {"siblings", "cost"}},
     {{"conflict", "newest"}, {"siblings", "lazy"}, {"low_level", "sipp"}},
 };
 
@@ -128,7 +130,7 @@ TEST(PbsParams, EveryValueIsValidOnACrossingRoom) {
 
 TEST(PbsParams, ConflictChoiceChangesTheTree) {
   const Problem p = crossingRoom();
-  for (const char* siblings : {"eager", "lazy"}) {
+  for (const char* siblings : {"eager", "lazy", "cost"}) {
     SCOPED_TRACE(siblings);
     const SolveResult earliest =
         solveWith("pbs", p, 20, {{"conflict", "earliest"}, {"siblings", siblings}});
@@ -153,6 +155,12 @@ TEST(PbsParams, LazySiblingsGenerateOneChildAtATime) {
   EXPECT_GT(eager.stats.hl_generated, eager.stats.hl_expanded + 1);
   EXPECT_LE(lazy.stats.hl_generated, lazy.stats.hl_expanded);
   EXPECT_NE(eager.stats.ll_expanded, lazy.stats.ll_expanded);
+  // Cost makes Eager's choices with fewer children: the same solution, fewer nodes generated.
+  const SolveResult cost = solveWith("pbs", p, 20, {{"siblings", "cost"}});
+  ASSERT_TRUE(cost.solved());
+  EXPECT_EQ(cost.solution, eager.solution);
+  EXPECT_LT(cost.stats.hl_generated, eager.stats.hl_generated);
+  EXPECT_LT(cost.stats.ll_expanded, eager.stats.ll_expanded);
 }
 
 TEST(PbsParams, DefaultsAreTheDocumentedValues) {
@@ -173,6 +181,7 @@ TEST(PbsParams, AreRecordedAndChecked) {
   EXPECT_TRUE(has(makeSolver("pbs")->params(), "conflict", "newest"));
   EXPECT_TRUE(has(makeSolver("pbs")->params(), "siblings", "lazy"));
   EXPECT_TRUE(has(makeSolver("pbs", {{"siblings", "eager"}})->params(), "siblings", "eager"));
+  EXPECT_TRUE(has(makeSolver("pbs", {{"siblings", "cost"}})->params(), "siblings", "cost"));
   EXPECT_THROW(makeSolver("pbs", {{"siblings", "both"}}), InputError);
   EXPECT_TRUE(has(makeSolver("pbs", {{"conflict", "earliest"}})->params(), "conflict", "earliest"));
   try {
