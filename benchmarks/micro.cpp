@@ -161,6 +161,56 @@ BENCHMARK(BM_LowLevelWaiting)
     ->ArgsProduct({{0, 1}, {1, 4}, {0, 1}})
     ->Unit(benchmark::kMicrosecond);
 
+// A query that must exhaust plateaus of equal f, space-time A* (range(0) = 0) against SIPP (1)
+// at resolution range(1): another agent passes through the goal 30 timesteps after the agent
+// could first be there, occupying the goal at that time and every neighbour of the goal one
+// timestep before and after; so the first two values of f that the goal's free time allows
+// have no path, and every state that could still make them is expanded first (the shape of a
+// CBS node's search after a conflict at the goal, or of CBSw/P's under a reserved path).
+void BM_LowLevelGoalPassedLate(benchmark::State& state) {
+  const mrmp::GridMap map = randomMap(32, 10);
+  mrmp::GridSettings settings;
+  settings.resolution = int(state.range(1));
+  auto setting = mrmp::buildGridSetting(map, settings);
+  const auto scen = mrmp::generateScenario(map, "m.map", 16, 5);
+  const mrmp::Problem p = mrmp::buildGridProblem(setting, scen, 16);
+  std::vector<mrmp::DistanceTable> h;
+  for (const auto& a : p.instance.agents) h.emplace_back(*a.roadmap, a.goal);
+  mrmp::LowLevelParams params;
+  params.kind = state.range(0) ? mrmp::LowLevelKind::Sipp : mrmp::LowLevelKind::AStar;
+  mrmp::SpaceTimeAStar astar(params);
+  mrmp::Sipp sipp(params);
+  std::vector<mrmp::ConstraintTable> tables;
+  for (const auto& agent : p.instance.agents) {
+    mrmp::ConstraintTable& table = tables.emplace_back(agent.goal);
+    const mrmp::Roadmap& r = *agent.roadmap;
+    const mrmp::Timestep pass = h[tables.size() - 1][agent.start] + 30;
+    table.forbidVertex(agent.goal, pass);
+    for (mrmp::EdgeId e = r.edgesBegin(agent.goal); e < r.edgesEnd(agent.goal); ++e) {
+      for (mrmp::Timestep t = pass - 1; t <= pass + 1; ++t) table.forbidVertex(r.target(e), t);
+    }
+  }
+  const mrmp::Termination term;
+  std::uint64_t expanded = 0, searches = 0;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const std::size_t a = i++ % 16;
+    const auto& agent = p.instance.agents[a];
+    const mrmp::LowLevelResult r =
+        params.kind == mrmp::LowLevelKind::Sipp
+            ? sipp.search(*agent.roadmap, agent.start, h[a], tables[a], term)
+            : astar.search(*agent.roadmap, agent.start, h[a], tables[a], term);
+    expanded += r.expanded;
+    ++searches;
+    benchmark::DoNotOptimize(r);
+  }
+  state.counters["expanded"] = double(expanded) / double(std::max<std::uint64_t>(searches, 1));
+}
+BENCHMARK(BM_LowLevelGoalPassedLate)
+    ->ArgNames({"sipp", "r"})
+    ->ArgsProduct({{0, 1}, {1, 4}})
+    ->Unit(benchmark::kMicrosecond);
+
 void BM_FirstConflict(benchmark::State& state) {
   const mrmp::GridMap map = randomMap(32, 10);
   mrmp::GridSettings settings;
