@@ -64,6 +64,16 @@
 ///   splitting. Low-level searches under a length constraint run space-time A* even with
 ///   low_level=sipp (Sipp keeps one arrival per safe interval, so it cannot tell an arrival at
 ///   the goal before the bound from one after it).
+///   Not part of "cbsh": measured against it (peer_table, --clock cpu, 10 s of CPU per instance,
+///   scenarios 1-2 of random-32-32-10, den312d, room-32-32-4, maze-32-32-2 at r = 1, one run,
+///   load average 3.5-7 on 2 shared cores) it solved the same largest k on random (64), den312d
+///   (44) and maze (22) and fewer on room (26 instead of 28: scenario 2 at k = 24, which cbsh
+///   solved in 9.4 s); on the 78 instances both solved it expanded 0.91 of cbsh's nodes in 0.95
+///   of its CPU time (fewer nodes on 28, more on 3: 0.68 - 0.85 of the nodes on room, maze and
+///   den312d, but 1.10 of the nodes in 1.39 of the time on random, where it needs up to twice
+///   the nodes from k = 64 on in scenario 2). Alone, over vanilla CBS, it changed little: on 12
+///   fixed instances (those four maps at r = 1 and 2, 10 to 40 agents, 20 s) the same 9 solved,
+///   with 0.97 - 1.0 of vanilla's nodes.
 ///
 /// Not implemented: disjoint splitting (Li et al. 2019: with conflicts between different places,
 /// the positive constraint "a must be at place_a" does not imply that b must avoid place_b, so
