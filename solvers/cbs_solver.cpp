@@ -254,17 +254,25 @@ SolveResult CbsSolver::solve(const SolveInput& input) {
       return 0;
     });
   };
+  // Whether a conflict is a target conflict (target reasoning): an agent rests at its goal then.
+  auto isTarget = [&](const Conflict& c) {
+    return arrivalTime(solution[c.a]) <= c.t || arrivalTime(solution[c.b]) <= c.t;
+  };
   // The conflict to split on: the first in time, or with prioritize_conflicts the first of the
-  // most cardinal ones.
+  // most cardinal ones (with target_reasoning, target conflicts before the others among them).
   auto choose = [&](const std::vector<Conflict>& conflicts) {
     if (!params_.prioritize_conflicts) {
       return &*std::min_element(conflicts.begin(), conflicts.end(), earlier);
     }
     std::size_t best = 0;
+    bool best_target = params_.target_reasoning && isTarget(conflicts[0]);
     for (std::size_t i = 1; i < conflicts.size(); ++i) {
-      if (classes[i] < classes[best] ||
-          (classes[i] == classes[best] && earlier(conflicts[i], conflicts[best]))) {
+      if (classes[i] > classes[best]) continue;
+      const bool target = params_.target_reasoning && isTarget(conflicts[i]);
+      if (classes[i] < classes[best] || (target && !best_target) ||
+          (target == best_target && earlier(conflicts[i], conflicts[best]))) {
         best = i;
+        best_target = target;
       }
     }
     return &conflicts[best];

@@ -72,7 +72,7 @@
 ///   of its CPU time (fewer nodes on 28, more on 3: 0.68 - 0.85 of the nodes on room, maze and
 ///   den312d, but 1.10 of the nodes in 1.39 of the time on random, where it needs up to twice
 ///   the nodes from k = 64 on in scenario 2). Alone, over vanilla CBS, it changed little: on 12
-///   fixed instances (those four maps at r = 1 and 2, 10 to 40 agents, 20 s) the same 9 solved,
+///   fixed instances (those four maps at r = 1 and 2, 10 to 40 agents, 20 s) the same 10 solved,
 ///   with 0.97 - 1.0 of vanilla's nodes.
 ///
 /// Not implemented: disjoint splitting (Li et al. 2019: with conflicts between different places,
