@@ -59,11 +59,16 @@ namespace mrmp {
 /// conflicts among the optimal ones (an edge's soft conflicts at the earliest departure are not
 /// traded for a later departure inside the same interval); costs are unaffected.
 ///
+/// A table with a length constraint (ConstraintTable::earliestArrival() > 0) is searched by
+/// space-time A* instead, with the same cost: the constraint asks for the final stay at the goal
+/// to begin no earlier than goalFreeFrom(), and a safe interval keeps one arrival, so an early
+/// pass through the goal would hide the later arrival there.
+///
 /// Deadlines and stop flags are checked every 256 expansions; LowLevelParams::max_expansions
 /// bounds the expansions. One object can run many searches; it keeps its buffers.
 class Sipp {
  public:
-  explicit Sipp(const LowLevelParams& params = {}) : params_(params) {}
+  explicit Sipp(const LowLevelParams& params = {}) : params_(params), length_astar_(params) {}
 
   /// Finds a path on `roadmap` from `start` to `distances.goal()` that respects `table`,
   /// breaking ties with `avoid` when given (same contract as SpaceTimeAStar::search).
@@ -127,6 +132,7 @@ class Sipp {
   Timestep earliestDeparture(EdgeId e, Timestep from, Timestep to);
 
   LowLevelParams params_;
+  SpaceTimeAStar length_astar_;  // for tables with a length constraint
   const ConstraintTable* table_ = nullptr;
   const ConflictAvoidanceTable* avoid_ = nullptr;
   Timestep horizon_ = 0;  // from here on nothing depends on time

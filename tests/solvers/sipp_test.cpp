@@ -277,6 +277,26 @@ Roadmap corridor() {
   return std::move(b).build();
 }
 
+// A length constraint (target reasoning) lets the agent pass its goal early but not stay there
+// for good before the bound: SIPP finds A*'s cost, arriving at the goal by a move.
+TEST(Sipp, HonoursALengthConstraintAsSpaceTimeAStarDoes) {
+  const Roadmap r = corridor();
+  const DistanceTable h(r, 4);
+  ConstraintTable table(4);
+  table.requireArrivalAfter(6);  // the final stay at 4 begins at 7 or later
+  SpaceTimeAStar astar;
+  Sipp sipp;
+  const LowLevelResult a = astar.search(r, 0, h, table, Termination{});
+  const LowLevelResult s = sipp.search(r, 0, h, table, Termination{});
+  ASSERT_EQ(a.status, LowLevelStatus::Found);
+  ASSERT_EQ(s.status, LowLevelStatus::Found);
+  EXPECT_EQ(arrivalTime(s.path), arrivalTime(a.path));
+  EXPECT_GE(arrivalTime(s.path), 7);
+  ASSERT_GE(s.path.size(), 2u);
+  EXPECT_NE(s.path[s.path.size() - 2].vertex, 4u);  // the last step moves into the goal
+  EXPECT_EQ(violation(r, table, 0, 4, s.path), "");
+}
+
 TEST(Sipp, WaitsInASafeIntervalInsteadOfExpandingEveryTimestep) {
   const Roadmap r = corridor();
   const DistanceTable h(r, 4);
