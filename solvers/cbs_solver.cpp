@@ -43,6 +43,7 @@ CbsSolver::Params CbsSolver::Params::cbsh() {
   p.prioritize_conflicts = true;
   p.bypass = true;
   p.heuristic = CbsHeuristic::Wdg;
+  p.target_reasoning = true;
   return p;
 }
 

@@ -64,16 +64,10 @@
 ///   splitting. Low-level searches under a length constraint run space-time A* even with
 ///   low_level=sipp (Sipp keeps one arrival per safe interval, so it cannot tell an arrival at
 ///   the goal before the bound from one after it).
-///   Not part of "cbsh": measured against it (peer_table, --clock cpu, 10 s of CPU per instance,
-///   scenarios 1-2 of random-32-32-10, den312d, room-32-32-4, maze-32-32-2 at r = 1, one run,
-///   load average 3.5-7 on 2 shared cores) it solved the same largest k on random (64), den312d
-///   (44) and maze (22) and fewer on room (26 instead of 28: scenario 2 at k = 24, which cbsh
-///   solved in 9.4 s); on the 78 instances both solved it expanded 0.91 of cbsh's nodes in 0.95
-///   of its CPU time (fewer nodes on 28, more on 3: 0.68 - 0.85 of the nodes on room, maze and
-///   den312d, but 1.10 of the nodes in 1.39 of the time on random, where it needs up to twice
-///   the nodes from k = 64 on in scenario 2). Alone, over vanilla CBS, it changed little: on 12
-///   fixed instances (those four maps at r = 1 and 2, 10 to 40 agents, 20 s) the same 10 solved,
-///   with 0.97 - 1.0 of vanilla's nodes.
+///   With prioritize_conflicts, target conflicts go first among equally cardinal conflicts.
+///   Alone, over vanilla CBS, it changed little: on 12 fixed instances (random-32-32-10,
+///   room-32-32-4, maze-32-32-2, den312d at r = 1 and 2, 10 to 40 agents, 20 s) the same 10
+///   solved, with 0.97 - 1.0 of vanilla's nodes.
 ///
 /// Not implemented: disjoint splitting (Li et al. 2019: with conflicts between different places,
 /// the positive constraint "a must be at place_a" does not imply that b must avoid place_b, so
@@ -81,7 +75,8 @@
 /// rectangle / corridor symmetry reasoning, which is specific to 4-connected unit grids with
 /// vertex and swap conflicts, not our roadmaps and footprint conflicts.
 ///
-/// Registry name "cbsh": this class with prioritize_conflicts, bypass and heuristic=wdg. With
+/// Registry name "cbsh": this class with prioritize_conflicts, bypass, heuristic=wdg and
+/// target_reasoning. With
 /// dg instead of wdg it was the best combination measured first (random-32-32-10, room-32-32-4,
 /// maze-32-32-2 at r = 1 and 2, scenarios 1-2, 10 to 30 agents, 20 s each, one run on a loaded
 /// machine): it solved 27 of 28 instances (vanilla 23, prioritisation or bypass alone 23-25, cg
@@ -94,7 +89,18 @@
 /// (process start included); the gain is on room-32-32-4's larger trees (0.14 - 0.18 of the
 /// nodes in 0.24 - 0.5 of the CPU time where dg needs thousands of nodes), while on
 /// random-32-32-10 the node counts were equal. wdg alone also solved one instance that dg alone
-/// did not.
+/// did not. target_reasoning was added last (peer_table, --clock cpu, 10 s of CPU per instance,
+/// scenarios 1-2, one run each, load average 3-7 on 2 shared cores): the largest k solved
+/// (median of the scenarios) rose from 64 to 82 on random-32-32-10 (scenario 1: 56 -> 92) and
+/// from 22 to 24 on maze-32-32-2, and stayed 44 on den312d and 28 on room-32-32-4; on the 79
+/// instances both solved, 0.46 of the nodes in 0.71 of the CPU time (random 0.30 / 0.26, room
+/// 0.17 / 0.11, maze 0.17 / 0.25, but den312d 1.49 / 1.56: scenario 1 with 20 - 32 agents
+/// needs about 2,160 nodes instead of 272). Preferring only cardinal target conflicts avoids
+/// that loss (272 nodes again) but needs about twice the nodes on random-32-32-10 (scenario 1
+/// with 80 agents: 2,042 instead of 1,090; scenario 2 with 50: 956 instead of 379), so every
+/// target conflict goes first. Without the preference (target branches only), the cells were the
+/// same as without target reasoning and one room instance was lost, with 0.91 of the nodes in 0.95
+/// of the CPU time.
 ///
 /// Low level: "low_level" = astar (default: the study's constraint trees) or sipp
 /// (solvers/sipp.hpp: paths of the same optimal costs, so the same solution costs, with far fewer
@@ -139,7 +145,7 @@ class CbsSolver : public Solver {
     /// value, naming `solver`.
     static Params fromList(const ParamList& list, const Params& defaults,
                            const std::string& solver);
-    /// The defaults of "cbsh": prioritize_conflicts, bypass, heuristic=wdg.
+    /// The defaults of "cbsh": prioritize_conflicts, bypass, heuristic=wdg, target_reasoning.
     static Params cbsh();
     /// The parameters as key/value pairs; the improvements are listed only when on.
     ParamList toList() const;

@@ -56,7 +56,8 @@ SolveResult solveWith(const std::string& solver, const Problem& p, const ParamLi
   return s->solve(SolveInput{p.instance, *p.conflicts, term, nullptr});
 }
 
-// Every option alone, the combinations, and cbsh (prioritize_conflicts, bypass and wdg).
+// Every option alone, the combinations, and cbsh (prioritize_conflicts, bypass, wdg and target
+// reasoning) with and without target reasoning.
 struct Variant {
   std::string solver;
   ParamList params;
@@ -77,7 +78,7 @@ std::vector<Variant> variants() {
           {"cbs", {{"target_reasoning", "true"}, {"low_level", "sipp"}}},
           {"cbs", {{"target_reasoning", "true"}, {"prioritize_conflicts", "true"}}},
           {"cbs", {{"target_reasoning", "true"}, {"bypass", "true"}, {"heuristic", "cg"}}},
-          {"cbsh", {{"target_reasoning", "true"}}}};
+          {"cbsh", {{"target_reasoning", "false"}}}};
 }
 
 std::string describe(const Variant& v) {
@@ -250,6 +251,9 @@ TEST(CbsImprovements, ParametersAreParsedAndRecorded) {
   EXPECT_TRUE(has(params, "prioritize_conflicts", "true"));
   EXPECT_TRUE(has(params, "bypass", "true"));
   EXPECT_TRUE(has(params, "heuristic", "wdg"));
+  EXPECT_TRUE(has(params, "target_reasoning", "true"));
+  EXPECT_FALSE(has(makeSolver("cbsh", {{"target_reasoning", "false"}})->params(),
+                   "target_reasoning", "true"));
   const ParamList off = makeSolver("cbsh", {{"bypass", "false"}})->params();
   EXPECT_FALSE(has(off, "bypass", "true"));
   EXPECT_TRUE(has(makeSolver("cbs", {{"heuristic", "cg"}})->params(), "heuristic", "cg"));
