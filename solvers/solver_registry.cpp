@@ -28,7 +28,9 @@ std::unique_ptr<Solver> makeCbsh(const ParamList& params) {
 // One line per solver: adding a solver is a new file and a line here.
 const Entry kSolvers[] = {
     {"cbs", "Conflict-Based Search, motion constraints (optimal)", &make<CbsSolver>},
-    {"cbsh", "CBS with conflict prioritisation, bypass, the WDG heuristic and target reasoning (optimal)", &makeCbsh},
+    {"cbsh",
+     "CBS with conflict prioritisation, bypass, the WDG heuristic and target reasoning (optimal)",
+     &makeCbsh},
     {"cbswp", "CBS with priorities: best-first priority search (aggressive constraints)",
      &make<CbswpSolver>},
     {"pbs", "Priority-Based Search: depth-first priority search", &make<PbsSolver>},
