@@ -1,7 +1,6 @@
 #include "mrmp/solvers/cbs_solver.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <map>
 #include <memory>
 #include <numeric>
@@ -117,26 +116,6 @@ SolveResult CbsSolver::solve(const SolveInput& input) {
   const bool use_view = params_.avoidance_table && n > 1;
   std::vector<Conflict> found;
 
-  // The low level. Sipp cannot plan under a length constraint (it keeps one arrival per safe
-  // interval, so a pass through the goal before the bound hides a later arrival there): such
-  // tables go to space-time A*, with the same optimal costs.
-  SpaceTimeAStar length_astar(params_.low_level);
-  auto plan = [&](AgentId a, const ConstraintTable& t,
-                  const ConflictAvoidanceTable* avoid) -> LowLevelResult {
-    if (t.earliestArrival() == 0 || session.stopped() != StopReason::None ||
-        resolveLowLevel(params_.low_level.kind, inst.roadmap(a)) != LowLevelKind::Sipp) {
-      return session.plan(a, t, avoid);
-    }
-    const auto t0 = std::chrono::steady_clock::now();
-    LowLevelResult r = length_astar.search(inst.roadmap(a), inst.agents[a].start,
-                                           session.distances(a), t, input.termination, avoid);
-    SolveStats& st = session.stats();
-    st.low_level_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    ++st.ll_searches;
-    st.ll_expanded += r.expanded;
-    st.ll_generated += r.generated;
-    return r;
-  };
   // Target reasoning's "avoid agent b resting at its goal from t on" for agent a: the
   // reservations of b resting there from time 0, per pair of agents, shifted to t.
   std::map<std::pair<AgentId, AgentId>, std::vector<Reservation>> resting;
@@ -153,7 +132,7 @@ SolveResult CbsSolver::solve(const SolveInput& input) {
   // Root: every agent on its own shortest path, ties broken away from the agents before it.
   for (AgentId a = 0; a < n; ++a) {
     table.reset(inst.agents[a].goal);
-    LowLevelResult r = plan(a, table, use_view ? view.avoidance(a) : nullptr);
+    LowLevelResult r = session.plan(a, table, use_view ? view.avoidance(a) : nullptr);
     if (r.status != LowLevelStatus::Found) {
       const StopReason why = input.termination.check();
       if (why != StopReason::None) return session.finish(statusFor(why));
@@ -228,7 +207,7 @@ SolveResult CbsSolver::solve(const SolveInput& input) {
     reasoner = std::make_unique<detail::CbsReasoner>(
         inst, input.conflicts,
         [&](AgentId a) -> const DistanceTable& { return session.distances(a); }, addConstraints,
-        [&](AgentId a, const ConstraintTable& t) { return plan(a, t, nullptr); });
+        [&](AgentId a, const ConstraintTable& t) { return session.plan(a, t); });
   }
   std::vector<std::uint32_t> cnode_of(n);  // each agent's constraint node (cbs_heuristic.hpp)
   std::vector<detail::Cardinality> classes;
@@ -351,7 +330,7 @@ SolveResult CbsSolver::solve(const SolveInput& input) {
         addConstraint(c, table);
         addConstraints(a, id, table);
         if (use_view) view.suspend(a);
-        LowLevelResult r = plan(a, table, use_view ? view.avoidance(a) : nullptr);
+        LowLevelResult r = session.plan(a, table, use_view ? view.avoidance(a) : nullptr);
         if (use_view) view.resume(a);
         if (r.status == LowLevelStatus::Stopped) {
           return session.finish(statusFor(input.termination.check()));

@@ -61,9 +61,7 @@
 ///   always raises b's cost, and the second forbids a superset of a's ordinary constraint, so the
 ///   MDD classification (which sees b's side as cardinal, b being alone at its goal after its
 ///   arrival) and the heuristics stay admissible; the WDG's two-agent CBS keeps ordinary
-///   splitting. Low-level searches under a length constraint run space-time A* even with
-///   low_level=sipp (Sipp keeps one arrival per safe interval, so it cannot tell an arrival at
-///   the goal before the bound from one after it).
+///   splitting. (Sipp hands a table with a length constraint to space-time A*.)
 ///   With prioritize_conflicts, target conflicts go first among equally cardinal conflicts.
 ///   Alone, over vanilla CBS, it changed little: on 12 fixed instances (random-32-32-10,
 ///   room-32-32-4, maze-32-32-2, den312d at r = 1 and 2, 10 to 40 agents, 20 s) the same 10

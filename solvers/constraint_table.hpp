@@ -44,7 +44,8 @@ class ConstraintTable {
   /// goal at or before t, but not stay there for good from t on (a length constraint of target
   /// reasoning). Raises goalFreeFrom() to t + 1 and lastTime() to t. Honoured by SpaceTimeAStar
   /// and Mdd (whose goal tests require the arrival, not merely the presence at the goal, to be
-  /// at least goalFreeFrom()); not by Sipp, whose safe intervals keep one arrival each.
+  /// at least goalFreeFrom()); Sipp, whose safe intervals keep one arrival each, hands such a
+  /// table to SpaceTimeAStar.
   void requireArrivalAfter(Timestep t);
   /// Adds a CBS constraint (of this table's agent) on `roadmap`: a vertex, edge or wait
   /// constraint, or a length constraint (requireArrivalAfter). Throws std::invalid_argument for
