@@ -4,7 +4,7 @@
 ///
 /// Ma, Harabor, Stuckey, Li, Koenig, "Searching with consistent prioritization for multi-agent
 /// path finding", AAAI 2019. The same node expansion as CBSw/P (PBS's plan update), explored
-/// depth first: the cheaper child first, the other kept for backtracking.
+/// depth first; which conflict is split and which children are made: "conflict", "siblings".
 ///
 /// Guarantees: returned solutions are conflict-free; neither optimal nor complete.
 ///
@@ -14,9 +14,9 @@
 /// roadmap, as measured (benchmarks/micro.cpp, BM_PrioritySolverLowLevel: whole solves, CPU
 /// time, random 32 x 32 map, 10 % obstacles, 32 / 20 / 12 agents: SIPP at r = 1 1.24x slower,
 /// r = 2 1.21x faster, r = 4 3.9x faster than A*). At r = 1 benchmarks/peer_table (one run each
-/// at different loads) had PBS with SIPP solve fewer agents on random-32-32-10, den312d and
-/// empty-32-32 (medians 270 / 210 / 220 against 305 / 230 / 350) and about as many on room and
-/// maze (94 / 60 against 92 / 54).
+/// at different loads, conflict = earliest, siblings = eager) had PBS with SIPP solve fewer agents
+/// on random-32-32-10, den312d and empty-32-32 (medians 270 / 210 / 220 against 305 / 230 / 350)
+/// and about as many on room and maze (94 / 60 against 92 / 54).
 ///
 /// Conflict choice: "conflict" = newest (default) or earliest (PriorityConflict). newest splits a
 /// node on a conflict of the agent planned last along the branch, as the public PBS
@@ -26,14 +26,20 @@
 /// 1, 10 s of CPU per instance, eager siblings: earliest solved k = 84 on room-32-32-4 and 52 on
 /// maze-32-32-2, newest 120 and 80.
 ///
-/// Children: "siblings" = lazy (default) or eager. eager generates both children and explores
-/// the cheaper first (the paper's and the public PBS's rule); lazy generates only the child that
-/// keeps the conflict's recently planned agent above the other (newest; with earliest the one
-/// that replans the conflict's first agent) and its sibling only if the search backtracks to it.
-/// Same measurement, conflict = newest: lazy solved 120 on room and 92 on maze (eager 120, 80);
-/// on the instances both solved it spent 0.2-0.5x the CPU time and expanded about half the
-/// nodes (maze k = 80: 1.2 s and 121 nodes against 6.2 s and 263), for sums of costs 5 % higher
-/// (room scenario 1, k <= 120); random-32-32-10 scenario 1 at 30 s: 350 against 300.
+/// Children: "siblings" = lazy (default), eager or cost (PrioritySiblings). eager generates both
+/// children and explores the cheaper first (the paper's and the public PBS's rule); lazy
+/// generates only the child that keeps the conflict's recently planned agent above the other
+/// (newest; with earliest the one that replans the conflict's first agent) and its sibling only
+/// if the search backtracks to it; cost is lazy while that child costs no more than its parent,
+/// else eager (eager's choices; it saved only 0.9x the CPU time on maze-32-32-2 scenario 1).
+/// benchmarks/peer_table, r = 1, 30 s of CPU per instance, conflict = newest, largest k solved
+/// (scenario 1 / 2): lazy room-32-32-4 120 / 140, maze-32-32-2 92 / 60, random-32-32-10 350 / -,
+/// empty-32-32 450 / -; eager 120 / -, 80 / 84, 300 / -, 350 / -. On the instances both solved
+/// lazy spent 0.08 (random) to 0.25 (maze) of eager's CPU time and about half its nodes, for
+/// sums of costs 4-8 % higher. lazy is the default for the maps it wins; on maze-32-32-2
+/// scenario 2 it dives without ever backtracking (k = 64: 1436 nodes, none pruned, in 30 s)
+/// where eager solves 84, and neither reaches the public PBS's 88 there (its median over the two
+/// scenarios: lazy 76, eager 82).
 ///
 /// Status: `solved`; `infeasible` only when a goal is unreachable from its start (a proof);
 /// `exhausted` when the depth-first search has backtracked out of every branch (a solution may
