@@ -34,12 +34,12 @@
 /// else eager (eager's choices; it saved only 0.9x the CPU time on maze-32-32-2 scenario 1).
 /// benchmarks/peer_table, r = 1, 30 s of CPU per instance, conflict = newest, largest k solved
 /// (scenario 1 / 2): lazy room-32-32-4 120 / 140, maze-32-32-2 92 / 60, random-32-32-10 350 / -,
-/// empty-32-32 450 / -; eager 120 / -, 80 / 84, 300 / -, 350 / -. On the instances both solved
-/// lazy spent 0.08 (random) to 0.25 (maze) of eager's CPU time and about half its nodes, for
-/// sums of costs 4-8 % higher. lazy is the default for the maps it wins; on maze-32-32-2
-/// scenario 2 it dives without ever backtracking (k = 64: 1436 nodes, none pruned, in 30 s)
-/// where eager solves 84, and neither reaches the public PBS's 88 there (its median over the two
-/// scenarios: lazy 76, eager 82).
+/// empty-32-32 450 / -, den312d 240 / 300; eager 120 / -, 80 / 84, 300 / -, 350 / -. On the
+/// instances both solved lazy spent 0.08 (random) to 0.25 (maze) of eager's CPU time and about half
+/// its nodes, for sums of costs 4-8 % higher. lazy is the default for the maps it wins; on
+/// maze-32-32-2 scenario 2 it dives without ever backtracking (k = 64: 1436 nodes, none pruned, in
+/// 30 s) where eager solves 84, and neither reaches the public PBS's 88 there (its median over the
+/// two scenarios: lazy 76, eager 82).
 ///
 /// Status: `solved`; `infeasible` only when a goal is unreachable from its start (a proof);
 /// `exhausted` when the depth-first search has backtracked out of every branch (a solution may
