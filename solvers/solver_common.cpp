@@ -122,7 +122,8 @@ bool parseBool(const std::string& key, const std::string& value) {
   std::transform(v.begin(), v.end(), v.begin(), [](unsigned char c) { return std::tolower(c); });
   if (v == "true" || v == "1" || v == "yes" || v == "on") return true;
   if (v == "false" || v == "0" || v == "no" || v == "off") return false;
-  throw InputError("parameter '" + key + "': expected true or false, got '" + value + "'");
+  throw InputError("parameter '" + key +
+                   "': expected true or false (or 1/0, yes/no, on/off), got '" + value + "'");
 }
 
 void rejectUnknown(const std::string& solver, const ParamList& params,

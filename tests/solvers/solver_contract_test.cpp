@@ -11,6 +11,7 @@
 #include "mrmp/envs/lattice_conflict_checker.hpp"
 #include "mrmp/envs/problem.hpp"
 #include "mrmp/error.hpp"
+#include "mrmp/solvers/cbs_solver.hpp"
 #include "mrmp/solvers/solver_registry.hpp"
 #include "mrmp/validate.hpp"
 
@@ -228,6 +229,22 @@ TEST(SolverContract, ParametersAreCheckedAndRecorded) {
   EXPECT_THROW(makeSolver("nope"), InputError);
   EXPECT_THROW(makeSolver("cbs", {{"bogus", "1"}}), InputError);
   EXPECT_THROW(makeSolver("pp", {{"restarts", "-3"}}), InputError);
+  // Booleans: true/false, 1/0, yes/no, on/off in any case; the message lists them.
+  for (const char* on : {"true", "1", "YES", "On"}) {
+    EXPECT_EQ(CbsSolver::Params::fromList({{"bypass", on}}).bypass, true) << on;
+  }
+  for (const char* off : {"False", "0", "no", "OFF"}) {
+    EXPECT_EQ(CbsSolver::Params::fromList({{"ll_cat", off}}).avoidance_table, false) << off;
+  }
+  try {
+    makeSolver("cbs", {{"bypass", "maybe"}});
+    ADD_FAILURE() << "bypass=maybe accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("parameter 'bypass': expected true or false (or 1/0, "
+                                         "yes/no, on/off), got 'maybe'"),
+              std::string::npos)
+        << e.what();
+  }
   auto pp = makeSolver("pp", {{"restarts", "4"}, {"seed", "9"}});
   const ParamList params = pp->params();
   EXPECT_NE(std::find(params.begin(), params.end(),
