@@ -414,7 +414,7 @@ long long CbsReasoner::pairWeight(AgentId a, std::uint32_t na, AgentId b, std::u
   long long weight = 1;  // the open list ran empty: no solution below the node at all
   for (std::uint64_t expanded = 0; !open.empty(); ++expanded) {
     const auto [cost, minus_id] = open.top();
-    if (expanded == kPairNodeBudget) {  // every solution of the pair costs at least `cost`
+    if (expanded == pair_nodes_) {  // every solution of the pair costs at least `cost`
       weight = std::max<long long>(1, cost - base);
       break;
     }

@@ -121,8 +121,8 @@ class CbsReasoner {
   /// The low level: an optimal path of an agent under a table reset to its goal.
   using Planner = std::function<LowLevelResult(AgentId, const ConstraintTable&)>;
 
-  /// High-level nodes a two-agent CBS of the WDG may expand per pair.
-  static constexpr std::uint64_t kPairNodeBudget = 64;
+  /// High-level nodes a two-agent CBS of the WDG may expand per pair, by default.
+  static constexpr std::uint64_t kDefaultPairNodeBudget = 4;
 
   /// A reasoner for `instance`, with each agent's distance table given by `distances`;
   /// `plan` (needed by CbsHeuristic::Wdg only; without it every WDG weight is 1) runs the low
@@ -134,6 +134,10 @@ class CbsReasoner {
   /// The MDD of agent `a` at constraint node `cnode`, whose optimal cost is `cost`. Valid until
   /// the next call of startNode().
   const Mdd& mdd(AgentId a, std::uint32_t cnode, Timestep cost);
+
+  /// Sets the high-level nodes a two-agent CBS of the WDG may expand per pair (>= 1); when they
+  /// run out, the pair's weight is the least cost of its open list over the root's (at least 1).
+  void setPairNodeBudget(std::uint64_t nodes) noexcept { pair_nodes_ = nodes < 1 ? 1 : nodes; }
 
   /// Drops cached MDDs when they have grown past a memory budget; call between nodes.
   void startNode();
@@ -164,6 +168,7 @@ class CbsReasoner {
   std::map<std::tuple<AgentId, std::uint32_t, AgentId, std::uint32_t>, bool> dependent_;
   Planner plan_;
   std::map<std::tuple<AgentId, std::uint32_t, AgentId, std::uint32_t>, long long> weights_;
+  std::uint64_t pair_nodes_ = kDefaultPairNodeBudget;
 };
 
 }  // namespace detail

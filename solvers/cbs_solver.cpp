@@ -7,6 +7,7 @@
 #include <queue>
 
 #include "mrmp/constraint.hpp"
+#include "mrmp/error.hpp"
 #include "mrmp/solvers/cbs_heuristic.hpp"
 #include "mrmp/solvers/reservation.hpp"
 #include "mrmp/solvers/solver_common.hpp"
@@ -22,7 +23,7 @@ CbsSolver::Params CbsSolver::Params::fromList(const ParamList& list, const Param
                                               const std::string& solver) {
   rejectUnknown(solver, list,
                 {"ll_max_expansions", "hl_conflict_ties", "ll_cat", "prioritize_conflicts",
-                 "bypass", "heuristic", "low_level", "target_reasoning"});
+                 "bypass", "heuristic", "low_level", "target_reasoning", "wdg_nodes"});
   Params p = defaults;
   for (const auto& [k, v] : list) {
     if (k == "ll_max_expansions") p.low_level.max_expansions = parseUnsigned(k, v);
@@ -31,6 +32,10 @@ CbsSolver::Params CbsSolver::Params::fromList(const ParamList& list, const Param
     if (k == "prioritize_conflicts") p.prioritize_conflicts = parseBool(k, v);
     if (k == "bypass") p.bypass = parseBool(k, v);
     if (k == "target_reasoning") p.target_reasoning = parseBool(k, v);
+    if (k == "wdg_nodes") {
+      p.wdg_nodes = parseUnsigned(k, v);
+      if (p.wdg_nodes == 0) throw InputError("parameter 'wdg_nodes': expected 1 or more, got 0");
+    }
     if (k == "heuristic") p.heuristic = parseCbsHeuristic(k, v);
     if (k == "low_level") p.low_level.kind = parseLowLevel(k, v);
   }
@@ -55,6 +60,7 @@ ParamList CbsSolver::Params::toList() const {
   if (prioritize_conflicts) list.emplace_back("prioritize_conflicts", "true");
   if (bypass) list.emplace_back("bypass", "true");
   if (heuristic != CbsHeuristic::None) list.emplace_back("heuristic", toString(heuristic));
+  if (heuristic == CbsHeuristic::Wdg) list.emplace_back("wdg_nodes", std::to_string(wdg_nodes));
   if (target_reasoning) list.emplace_back("target_reasoning", "true");
   if (low_level.kind != LowLevelKind::AStar) {
     list.emplace_back("low_level", lowLevelName(low_level.kind));
@@ -208,6 +214,7 @@ SolveResult CbsSolver::solve(const SolveInput& input) {
         inst, input.conflicts,
         [&](AgentId a) -> const DistanceTable& { return session.distances(a); }, addConstraints,
         [&](AgentId a, const ConstraintTable& t) { return session.plan(a, t); });
+    reasoner->setPairNodeBudget(params_.wdg_nodes);
   }
   std::vector<std::uint32_t> cnode_of(n);  // each agent's constraint node (cbs_heuristic.hpp)
   std::vector<detail::Cardinality> classes;

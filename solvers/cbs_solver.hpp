@@ -41,11 +41,11 @@
 ///   with Conflict-Based Search", IJCAI 2019); wdg (the same paper), the minimum weighted vertex
 ///   cover of that graph, each dependent or cardinal pair weighing the least rise of its two
 ///   agents' sum of costs, from a two-agent CBS under both agents' constraints of the node
-///   (cached per pair of constraint nodes; a lower bound when its node budget runs out, 1 when
-///   a low-level search of it was cut; its low-level searches count in the stats' ll_* figures
-///   and low_level_s, and, as all of the heuristic's work, in conflicts_s too, so the two times
-///   overlap). Each unit of cover is one timestep: a cardinal or dependent pair makes at least
-///   one of its agents arrive later. h is computed when a node is first taken from the open
+///   (cached per pair of constraint nodes; a lower bound when its node budget, "wdg_nodes",
+///   runs out, 1 when a low-level search of it was cut; its low-level searches count in the stats'
+///   ll_* figures and low_level_s, and, as all of the heuristic's work, in conflicts_s too, so the
+///   two times overlap). Each unit of cover is one timestep: a cardinal or dependent pair makes at
+///   least one of its agents arrive later. h is computed when a node is first taken from the open
 ///   list; a node whose f rises goes back (children start from their parent's f, which is
 ///   admissible as their solutions are a subset of the parent's).
 /// - "target_reasoning" (Li, Harabor, Stuckey, Koenig, Ma, "Pairwise symmetry reasoning for
@@ -98,7 +98,16 @@
 /// with 80 agents: 2,042 instead of 1,090; scenario 2 with 50: 956 instead of 379), so every
 /// target conflict goes first. Without the preference (target branches only), the cells were the
 /// same as without target reasoning and one room instance was lost, with 0.91 of the nodes in 0.95
-/// of the CPU time.
+/// of the CPU time. The WDG's pair budget "wdg_nodes" went from 64 to 4 then: on six instances at
+/// r = 1 (`mrmp solve -s cbsh`, 20 s, one run, load average 4 on 2 shared cores: empty-32-32
+/// scenario 1 with 72 agents and scenario 3 with 40, random-32-32-10 scenario 1 with 92,
+/// room-32-32-4 scenario 1 with 32, den312d scenario 1 with 48, maze-32-32-2 scenario 1 with
+/// 24), 64 ran out of time on the empty map with 72 agents (6,701 nodes; on that map every
+/// weight is 1, so each pair's search only costs) where 4 solved it in 5.6 s (8,937 nodes, as
+/// many as dg's 3.8 s), and 4 was faster on the five others too (0.26 - 0.93 of 64's time),
+/// with 1.0 - 1.05 of its nodes; 2 lost most of the WDG's gain (room and maze: 602 and 1,084
+/// nodes, as with dg, against 442 and 308), 8 and 16 were in between (7.7 and 11.4 s on the
+/// empty map).
 ///
 /// Low level: "low_level" = astar (default: the study's constraint trees) or sipp
 /// (solvers/sipp.hpp: paths of the same optimal costs, so the same solution costs, with far fewer
@@ -136,6 +145,8 @@ class CbsSolver : public Solver {
     bool bypass = false;                          ///< "bypass": adopt equal-cost better paths
     CbsHeuristic heuristic = CbsHeuristic::None;  ///< "heuristic": none, cg, dg or wdg
     bool target_reasoning = false;                ///< "target_reasoning": length constraints
+    /// "wdg_nodes": high-level nodes of each pair's two-agent CBS (heuristic=wdg only; >= 1).
+    std::uint64_t wdg_nodes = detail::CbsReasoner::kDefaultPairNodeBudget;
 
     /// Reads key/value pairs; throws InputError for an unknown key or a bad value.
     static Params fromList(const ParamList& list);

@@ -78,7 +78,9 @@ std::vector<Variant> variants() {
           {"cbs", {{"target_reasoning", "true"}, {"low_level", "sipp"}}},
           {"cbs", {{"target_reasoning", "true"}, {"prioritize_conflicts", "true"}}},
           {"cbs", {{"target_reasoning", "true"}, {"bypass", "true"}, {"heuristic", "cg"}}},
-          {"cbsh", {{"target_reasoning", "false"}}}};
+          {"cbsh", {{"target_reasoning", "false"}}},
+          {"cbsh", {{"wdg_nodes", "1"}}},
+          {"cbsh", {{"wdg_nodes", "64"}}}};
 }
 
 std::string describe(const Variant& v) {
@@ -235,6 +237,25 @@ TEST(CbsImprovements, WeightedDependenciesSaveNodesInACorridor) {
   }
 }
 
+TEST(CbsImprovements, WdgPairBudgetIsUsedAndKeepsTheCost) {
+  // In the corridor the pair's rise is found only by its two-agent CBS: with one node per pair
+  // every weight is 1 (as dg's), so the budget shows in the node count, never in the cost.
+  const GridMap map = parseRows({"@@@.@@@", "......."});
+  const Problem p = gridProblem(map, 1, {{0, 1, 6, 1}, {6, 1, 0, 1}});
+  const SolveResult vanilla = solveWith("cbs", p);
+  const SolveResult dg = solveWith("cbs", p, {{"heuristic", "dg"}});
+  const SolveResult one = solveWith("cbs", p, {{"heuristic", "wdg"}, {"wdg_nodes", "1"}});
+  const SolveResult many = solveWith("cbs", p, {{"heuristic", "wdg"}, {"wdg_nodes", "64"}});
+  const SolveResult dflt = solveWith("cbs", p, {{"heuristic", "wdg"}});
+  for (const SolveResult* r : {&vanilla, &dg, &one, &many, &dflt}) {
+    ASSERT_TRUE(r->solved());
+    EXPECT_EQ(sumOfCosts(r->solution), sumOfCosts(vanilla.solution));
+  }
+  EXPECT_EQ(one.stats.hl_expanded, dg.stats.hl_expanded);
+  EXPECT_LT(many.stats.hl_expanded, one.stats.hl_expanded);
+  EXPECT_EQ(dflt.stats.hl_expanded, many.stats.hl_expanded);
+}
+
 TEST(CbsImprovements, ParametersAreParsedAndRecorded) {
   auto plain = makeSolver("cbs");
   // Off by default, and then not listed: vanilla CBS keeps its parameter text.
@@ -252,6 +273,14 @@ TEST(CbsImprovements, ParametersAreParsedAndRecorded) {
   EXPECT_TRUE(has(params, "bypass", "true"));
   EXPECT_TRUE(has(params, "heuristic", "wdg"));
   EXPECT_TRUE(has(params, "target_reasoning", "true"));
+  EXPECT_TRUE(has(params, "wdg_nodes", "4"));
+  EXPECT_TRUE(has(makeSolver("cbsh", {{"wdg_nodes", "16"}})->params(), "wdg_nodes", "16"));
+  // Listed only with wdg, the only heuristic that uses it.
+  for (const auto& [k, v] : makeSolver("cbs", {{"heuristic", "dg"}})->params()) {
+    EXPECT_NE(k, "wdg_nodes");
+  }
+  EXPECT_THROW(makeSolver("cbsh", {{"wdg_nodes", "0"}}), InputError);
+  EXPECT_THROW(makeSolver("cbsh", {{"wdg_nodes", "-2"}}), InputError);
   EXPECT_FALSE(has(makeSolver("cbsh", {{"target_reasoning", "false"}})->params(),
                    "target_reasoning", "true"));
   const ParamList off = makeSolver("cbsh", {{"bypass", "false"}})->params();
