@@ -2,11 +2,15 @@
 // Small hand-written instances for solver tests: maps drawn as rows of text and MovingAI-style
 // problems on them.
 
+#include <algorithm>
+#include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "mrmp/envs/movingai.hpp"
 #include "mrmp/envs/problem.hpp"
+#include "mrmp/error.hpp"
 #include "mrmp/grid_map.hpp"
 
 namespace mrmp::testing {
@@ -44,6 +48,43 @@ inline Problem gridProblem(const GridMap& map, int r, const std::vector<Cells>& 
     scen.entries.push_back(e);
   }
   return buildGridProblem(setting, scen, int(agents.size()));
+}
+
+/// Calls f(problem, trial) for random tiny instances: 36 trials from `seed`, every third at r = 2
+/// on a 3 x 3 map with one blocked cell and 2 agents, the others at r = 1 on a 5 x 4 map with
+/// four and 3 agents; distinct free start cells, goals drawn from the same cells. Trials whose
+/// problem is bad input (duplicate goals, an unreachable goal, an isolated cell) are skipped.
+template <class F>
+void forEachRandomTinyInstance(std::uint64_t seed, F&& f) {
+  std::mt19937_64 rng(seed);
+  for (int trial = 0; trial < 36; ++trial) {
+    const int r = trial % 3 == 0 ? 2 : 1;
+    const int w = r == 1 ? 5 : 3, h = r == 1 ? 4 : 3;
+    const int agents = r == 1 ? 3 : 2;
+    GridMap map(w, h);
+    for (int k = 0; k < (r == 1 ? 4 : 1); ++k) map.setBlocked(int(rng() % w), int(rng() % h));
+    std::vector<std::pair<int, int>> free_cells;
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) {
+        if (map.passable(x, y)) free_cells.emplace_back(x, y);
+      }
+    }
+    if (int(free_cells.size()) < agents + 1) continue;
+    std::shuffle(free_cells.begin(), free_cells.end(), rng);
+    std::vector<Cells> cells;
+    for (int a = 0; a < agents; ++a) {
+      const auto s = free_cells[a];
+      const auto g = free_cells[(a + 1 + trial % 2) % free_cells.size()];
+      cells.push_back({s.first, s.second, g.first, g.second});
+    }
+    Problem p;
+    try {
+      p = gridProblem(map, r, cells);
+    } catch (const InputError&) {
+      continue;
+    }
+    f(p, trial);
+  }
 }
 
 }  // namespace mrmp::testing

@@ -15,6 +15,7 @@ namespace mrmp {
 namespace {
 
 using testing::Cells;
+using testing::forEachRandomTinyInstance;
 using testing::gridProblem;
 using testing::parseRows;
 
@@ -71,35 +72,9 @@ TEST(PbsParams, EveryValueSolvesThePassingBay) {
 }
 
 TEST(PbsParams, EveryValueIsValidOnRandomTinyInstances) {
-  // The contract test's random instances (same generator), against the brute-force optimum.
-  std::mt19937_64 rng(2024);
+  // The contract test's random instances, against the brute-force optimum.
   int solved = 0;
-  for (int trial = 0; trial < 36; ++trial) {
-    const int r = trial % 3 == 0 ? 2 : 1;
-    const int w = r == 1 ? 5 : 3, h = r == 1 ? 4 : 3;
-    const int agents = r == 1 ? 3 : 2;
-    GridMap map(w, h);
-    for (int k = 0; k < (r == 1 ? 4 : 1); ++k) map.setBlocked(int(rng() % w), int(rng() % h));
-    std::vector<std::pair<int, int>> free_cells;
-    for (int y = 0; y < h; ++y) {
-      for (int x = 0; x < w; ++x) {
-        if (map.passable(x, y)) free_cells.emplace_back(x, y);
-      }
-    }
-    if (int(free_cells.size()) < agents + 1) continue;
-    std::shuffle(free_cells.begin(), free_cells.end(), rng);
-    std::vector<Cells> cells;
-    for (int a = 0; a < agents; ++a) {
-      const auto s = free_cells[a];
-      const auto g = free_cells[(a + 1 + trial % 2) % free_cells.size()];
-      cells.push_back({s.first, s.second, g.first, g.second});
-    }
-    Problem p;
-    try {
-      p = gridProblem(map, r, cells);
-    } catch (const InputError&) {
-      continue;
-    }
+  forEachRandomTinyInstance(2024, [&](const Problem& p, int trial) {
     const auto optimum = testing::bruteForceOptimum(p.instance, *p.geometry);
     SCOPED_TRACE("trial " + std::to_string(trial));
     for (const ParamList& params : kVariants) {
@@ -114,7 +89,7 @@ TEST(PbsParams, EveryValueIsValidOnRandomTinyInstances) {
       expectValid(p, res);
       EXPECT_GE(sumOfCosts(res.solution), *optimum);
     }
-  }
+  });
   EXPECT_GE(solved, 40);
 }
 

@@ -19,6 +19,7 @@ namespace mrmp {
 namespace {
 
 using testing::Cells;
+using testing::forEachRandomTinyInstance;
 using testing::gridProblem;
 using testing::parseRows;
 
@@ -55,35 +56,8 @@ TEST(SolverContract, PassingBayHasKnownOptimum) {
 }
 
 TEST(SolverContract, AgreesWithBruteForceOnRandomTinyInstances) {
-  std::mt19937_64 rng(2024);
   int compared = 0;
-  for (int trial = 0; trial < 36; ++trial) {
-    const int r = trial % 3 == 0 ? 2 : 1;
-    const int w = r == 1 ? 5 : 3, h = r == 1 ? 4 : 3;
-    const int agents = r == 1 ? 3 : 2;
-    GridMap map(w, h);
-    for (int k = 0; k < (r == 1 ? 4 : 1); ++k) map.setBlocked(int(rng() % w), int(rng() % h));
-    // Distinct free start and goal cells.
-    std::vector<std::pair<int, int>> free_cells;
-    for (int y = 0; y < h; ++y) {
-      for (int x = 0; x < w; ++x) {
-        if (map.passable(x, y)) free_cells.emplace_back(x, y);
-      }
-    }
-    if (int(free_cells.size()) < agents + 1) continue;
-    std::shuffle(free_cells.begin(), free_cells.end(), rng);
-    std::vector<Cells> cells;
-    for (int a = 0; a < agents; ++a) {
-      const auto s = free_cells[a];
-      const auto g = free_cells[(a + 1 + trial % 2) % free_cells.size()];
-      cells.push_back({s.first, s.second, g.first, g.second});
-    }
-    Problem p;
-    try {
-      p = gridProblem(map, r, cells);
-    } catch (const InputError&) {
-      continue;  // duplicate goals, unreachable goal, isolated cell: not a test instance
-    }
+  forEachRandomTinyInstance(2024, [&](const Problem& p, int trial) {
     const auto optimum = testing::bruteForceOptimum(p.instance, *p.geometry);
     SCOPED_TRACE("trial " + std::to_string(trial));
     for (const auto& name : solverNames()) {
@@ -119,7 +93,7 @@ TEST(SolverContract, AgreesWithBruteForceOnRandomTinyInstances) {
       }
     }
     ++compared;
-  }
+  });
   EXPECT_GE(compared, 20);
 }
 
