@@ -102,6 +102,11 @@ bool hasRepresentations(const std::vector<SummaryRow>& rows) {
                      [](const SummaryRow& r) { return !r.roadmap.empty(); });
 }
 
+/// The r column: the grid's or the lattice's resolution; a PRM has none ("-").
+std::string resolutionCell(const SummaryRow& r) {
+  return r.roadmap.rfind("prm", 0) == 0 ? "-" : std::to_string(r.resolution);
+}
+
 std::string summaryHtml(const std::vector<SummaryRow>& rows,
                         const std::vector<std::string>& solvers) {
   const bool representations = hasRepresentations(rows);
@@ -118,7 +123,7 @@ std::string summaryHtml(const std::vector<SummaryRow>& rows,
   h += "</tr>\n</thead>\n<tbody>\n";
   for (std::size_t i = 0; !solvers.empty() && i < rows.size(); i += solvers.size()) {
     const SummaryRow& first = rows[i];
-    h += "<tr>" + td(first.map) + td(std::to_string(first.resolution)) +
+    h += "<tr>" + td(first.map) + td(resolutionCell(first)) +
          (representations ? td(first.roadmap.empty() ? "grid" : first.roadmap) : "") +
          td(first.vertices ? std::to_string(*first.vertices) : "");
     for (std::size_t j = 0; j < solvers.size() && i + j < rows.size(); ++j) {
@@ -160,7 +165,7 @@ std::string summaryMarkdown(const std::vector<SummaryRow>& rows,
   if (solvers.empty()) return md;
   for (std::size_t i = 0; i < rows.size(); i += solvers.size()) {
     const SummaryRow& first = rows[i];
-    md += "| " + first.map + " | " + std::to_string(first.resolution) + " | " +
+    md += "| " + first.map + " | " + resolutionCell(first) + " | " +
           (representations ? (first.roadmap.empty() ? "grid" : first.roadmap) + " | " : "") +
           (first.vertices ? std::to_string(*first.vertices) : "") + " |";
     for (std::size_t j = 0; j < solvers.size() && i + j < rows.size(); ++j) {

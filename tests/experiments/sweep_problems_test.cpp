@@ -304,6 +304,13 @@ TEST(RepresentationResults, TheReportGroupsByRepresentation) {
   EXPECT_NE(testing::slurp(dir / "out/summary.md").find("| team | 2 | lattice resolution=2 | 81 |"),
             std::string::npos)
       << testing::slurp(dir / "out/summary.md");
+  // A PRM has no resolution: its r column is "-" in the Markdown and HTML tables.
+  EXPECT_NE(testing::slurp(dir / "out/summary.md")
+                .find("| team | - | prm vertices=50;k=10;seed=1 | 50 |"),
+            std::string::npos)
+      << testing::slurp(dir / "out/summary.md");
+  EXPECT_NE(testing::slurp(dir / "out/index.html").find("<td>team</td><td>-</td>"),
+            std::string::npos);
   EXPECT_GT(outcome.figures, 0u);
 }
 
