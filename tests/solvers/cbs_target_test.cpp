@@ -7,6 +7,7 @@
 
 #include <algorithm>
 
+#include "corridor_roadmap.hpp"
 #include "grid_instances.hpp"
 #include "mrmp/constraint.hpp"
 #include "mrmp/solvers/constraint_table.hpp"
@@ -22,17 +23,7 @@ namespace {
 using testing::gridProblem;
 using testing::parseRows;
 
-// A corridor 0 - 1 - 2 - 3 - 4 with a side pocket 5 hanging off 2, unit edges.
-Roadmap corridor() {
-  RoadmapBuilder b(ConfigSpace::R2);
-  for (int i = 0; i < 6; ++i) {
-    const double c[2] = {double(i < 5 ? i : 2), i < 5 ? 0.0 : 1.0};
-    b.addVertex(c);
-  }
-  for (VertexId i = 0; i + 1 < 5; ++i) b.addEdge(i, i + 1);
-  b.addEdge(2, 5);
-  return std::move(b).build();
-}
+Roadmap corridor() { return testing::pocketCorridor(/*shortcut=*/false); }
 
 TEST(TargetConstraintTable, LengthConstraintRaisesGoalFreeFromOnly) {
   const Roadmap r = corridor();

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "corridor_roadmap.hpp"
 #include "two_route_grid.hpp"
 
 #include <atomic>
@@ -263,19 +264,7 @@ TEST(Sipp, SameCostAsSpaceTimeAStarOnPrmRoadmapsWithLongEdges) {
   EXPECT_GT(total.no_path, 10);
 }
 
-// A corridor 0 - 1 - 2 - 3 - 4 with a side pocket 5 off 2 (unit edges) and a shortcut 0 - 4 of
-// duration 6.
-Roadmap corridor() {
-  RoadmapBuilder b(ConfigSpace::R2);
-  for (int i = 0; i < 6; ++i) {
-    const double c[2] = {double(i < 5 ? i : 2), i < 5 ? 0.0 : 1.0};
-    b.addVertex(c);
-  }
-  for (VertexId i = 0; i + 1 < 5; ++i) b.addEdge(i, i + 1);
-  b.addEdge(2, 5);
-  b.addEdge(0, 4, 6);
-  return std::move(b).build();
-}
+Roadmap corridor() { return testing::pocketCorridor(/*shortcut=*/true); }
 
 // A length constraint (target reasoning) lets the agent pass its goal early but not stay there
 // for good before the bound: SIPP finds A*'s cost, arriving at the goal by a move.
