@@ -10,14 +10,17 @@
 #include "mrmp/error.hpp"
 #include "mrmp/solvers/solver_registry.hpp"
 #include "mrmp/validate.hpp"
+#include "solve_check.hpp"
 
 namespace mrmp {
 namespace {
 
 using testing::Cells;
+using testing::expectValid;
 using testing::forEachRandomTinyInstance;
 using testing::gridProblem;
 using testing::parseRows;
+using testing::solveWith;
 
 // Every value of every PBS parameter added for issue 13, one list each.
 const std::vector<ParamList> kVariants = {
@@ -30,22 +33,10 @@ const std::vector<ParamList> kVariants = {
     {{"conflict", "newest"}, {"siblings", "lazy"}, {"low_level", "sipp"}},
 };
 
-SolveResult solveWith(const std::string& solver, const Problem& p, double seconds,
-                      const ParamList& params = {}) {
-  auto s = makeSolver(solver, params);
-  Termination term = Termination::after(seconds);
-  return s->solve(SolveInput{p.instance, *p.conflicts, term, nullptr});
-}
-
 std::string describe(const ParamList& params) {
   std::string s;
   for (const auto& [k, v] : params) s += k + "=" + v + " ";
   return s;
-}
-
-void expectValid(const Problem& p, const SolveResult& r) {
-  const ValidationResult v = validateSolution(p.instance, r.solution, *p.geometry);
-  EXPECT_TRUE(v.valid) << v.violation;
 }
 
 // Ten agents on every third cell of an empty 6 x 6 room, each going to the opposite cell

@@ -14,26 +14,17 @@
 #include "mrmp/solvers/cbs_solver.hpp"
 #include "mrmp/solvers/solver_registry.hpp"
 #include "mrmp/validate.hpp"
+#include "solve_check.hpp"
 
 namespace mrmp {
 namespace {
 
 using testing::Cells;
+using testing::expectValid;
 using testing::forEachRandomTinyInstance;
 using testing::gridProblem;
 using testing::parseRows;
-
-SolveResult solveWith(const std::string& solver, const Problem& p, double seconds,
-                      const ParamList& params = {}) {
-  auto s = makeSolver(solver, params);
-  Termination term = Termination::after(seconds);
-  return s->solve(SolveInput{p.instance, *p.conflicts, term, nullptr});
-}
-
-void expectValid(const Problem& p, const SolveResult& r) {
-  const ValidationResult v = validateSolution(p.instance, r.solution, *p.geometry);
-  EXPECT_TRUE(v.valid) << v.violation;
-}
+using testing::solveWith;
 
 TEST(SolverContract, PassingBayHasKnownOptimum) {
   // A corridor with one side pocket: one agent must step aside, two extra moves.
