@@ -34,6 +34,7 @@
 #include "mrmp/experiments/report_data.hpp"
 #include "mrmp/solvers/solver_registry.hpp"
 #include "mrmp/termination.hpp"
+#include "option_number.hpp"
 
 namespace fs = std::filesystem;
 
@@ -93,25 +94,6 @@ struct SeriesRun {
 
 std::atomic<bool> g_stop{false};
 void onSigint(int) { g_stop.store(true); }
-
-double number(const std::string& option, const std::string& text, double lo, double hi,
-              bool whole) {
-  std::size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size() || !(v >= lo && v <= hi) ||
-      (whole && v != double(static_cast<long long>(v)))) {
-    std::ostringstream s;
-    s << option << ": expected " << (whole ? "a whole number" : "a number") << " in [" << lo << ", "
-      << hi << "] (got '" << text << "')";
-    throw mrmp::InputError(s.str());
-  }
-  return v;
-}
 
 std::vector<std::string> split(const std::string& text, char sep) {
   std::vector<std::string> out;
@@ -175,13 +157,13 @@ Options parseOptions(int argc, char** argv, const fs::path& repo) {
     } else if (k == "--solvers") {
       o.solvers = v;
     } else if (k == "--resolution") {
-      o.resolution = int(number(k, v, 1, 64, true));
+      o.resolution = int(mrmp::bench::optionNumber(k, v, 1, 64, true));
     } else if (k == "--time-limit") {
-      o.time_limit = number(k, v, 1e-3, 1e7, false);
+      o.time_limit = mrmp::bench::optionNumber(k, v, 1e-3, 1e7, false);
     } else if (k == "--max-k") {
-      o.max_k = int(number(k, v, 1, 1e6, true));
+      o.max_k = int(mrmp::bench::optionNumber(k, v, 1, 1e6, true));
     } else if (k == "--jobs") {
-      o.jobs = int(number(k, v, 1, 256, true));
+      o.jobs = int(mrmp::bench::optionNumber(k, v, 1, 256, true));
     } else if (k == "--csv") {
       o.csv = v;
     } else if (k == "--clock") {

@@ -34,6 +34,7 @@
 #include "mrmp/experiments/report_data.hpp"
 #include "mrmp/solvers/solver_registry.hpp"
 #include "mrmp/validate.hpp"
+#include "option_number.hpp"
 
 namespace fs = std::filesystem;
 
@@ -97,19 +98,22 @@ int main(int argc, char** argv) {
       reference = v;
     else if (k == "--movingai")
       movingai = v;
-    else if (k == "--time-limit")
-      limit = std::stod(v);
-    else if (k == "--filter")
+    else if (k == "--time-limit" || k == "--repeat") {
+      try {
+        if (k == "--time-limit") {
+          limit = mrmp::bench::optionNumber(k, v, 1e-3, 1e7, false);
+        } else {
+          repeat = int(mrmp::bench::optionNumber(k, v, 1, 1000, true));
+        }
+      } catch (const mrmp::InputError& e) {
+        std::cerr << "study_sample: " << e.what() << "\n";
+        return 2;
+      }
+    } else if (k == "--filter")
       filter = v;
     else if (k == "--csv")
       csv = v;
-    else if (k == "--repeat") {
-      repeat = std::stoi(v);
-      if (repeat < 1) {
-        std::cerr << "study_sample: --repeat: expected a count of at least 1, got '" << v << "'\n";
-        return 2;
-      }
-    } else if (k == "--params") {
+    else if (k == "--params") {
       std::size_t from = 0;
       while (from <= v.size()) {
         const std::size_t comma = std::min(v.find(',', from), v.size());
