@@ -19,11 +19,14 @@ enum class ConstraintKind : std::uint8_t {
   /// At no time >= t may the agent be at a place (state, wait or edge sub-step) that conflicts
   /// with agent `other` resting at vertex `from` (target reasoning: `other` at its goal).
   AvoidResting,
+  /// The agent may not be at vertex `from` at any time in [0, t] (corridor reasoning).
+  Range,
 };
 
 /// Forbids one agent one vertex at one time, or one edge (or wait) started at one time; or, for
 /// target reasoning, bounds its arrival time from below (Length), or keeps it away from another
-/// agent resting at its goal from t on (AvoidResting).
+/// agent resting at its goal from t on (AvoidResting); or forbids it one vertex at every time up
+/// to t (Range).
 struct Constraint {
   AgentId agent = 0;
   ConstraintKind kind = ConstraintKind::Vertex;

@@ -9,6 +9,7 @@
 #include "mrmp/constraint.hpp"
 #include "mrmp/error.hpp"
 #include "mrmp/solvers/cbs_heuristic.hpp"
+#include "mrmp/solvers/corridor_reasoning.hpp"
 #include "mrmp/solvers/reservation.hpp"
 #include "mrmp/solvers/solver_common.hpp"
 #include "mrmp/solvers/team_view.hpp"
@@ -21,9 +22,10 @@ CbsSolver::Params CbsSolver::Params::fromList(const ParamList& list) {
 
 CbsSolver::Params CbsSolver::Params::fromList(const ParamList& list, const Params& defaults,
                                               const std::string& solver) {
-  rejectUnknown(solver, list,
-                {"ll_max_expansions", "hl_conflict_ties", "ll_cat", "prioritize_conflicts",
-                 "bypass", "heuristic", "low_level", "target_reasoning", "wdg_nodes"});
+  rejectUnknown(
+      solver, list,
+      {"ll_max_expansions", "hl_conflict_ties", "ll_cat", "prioritize_conflicts", "bypass",
+       "heuristic", "low_level", "target_reasoning", "corridor_reasoning", "wdg_nodes"});
   Params p = defaults;
   for (const auto& [k, v] : list) {
     if (k == "ll_max_expansions") p.low_level.max_expansions = parseUnsigned(k, v);
@@ -32,6 +34,7 @@ CbsSolver::Params CbsSolver::Params::fromList(const ParamList& list, const Param
     if (k == "prioritize_conflicts") p.prioritize_conflicts = parseBool(k, v);
     if (k == "bypass") p.bypass = parseBool(k, v);
     if (k == "target_reasoning") p.target_reasoning = parseBool(k, v);
+    if (k == "corridor_reasoning") p.corridor_reasoning = parseBool(k, v);
     if (k == "wdg_nodes") {
       p.wdg_nodes = parseUnsigned(k, v);
       if (p.wdg_nodes == 0) throw InputError("parameter 'wdg_nodes': expected 1 or more, got 0");
@@ -62,6 +65,7 @@ ParamList CbsSolver::Params::toList() const {
   if (heuristic != CbsHeuristic::None) list.emplace_back("heuristic", toString(heuristic));
   if (heuristic == CbsHeuristic::Wdg) list.emplace_back("wdg_nodes", std::to_string(wdg_nodes));
   if (target_reasoning) list.emplace_back("target_reasoning", "true");
+  if (corridor_reasoning) list.emplace_back("corridor_reasoning", "true");
   if (low_level.kind != LowLevelKind::AStar) {
     list.emplace_back("low_level", lowLevelName(low_level.kind));
   }
@@ -265,6 +269,11 @@ SolveResult CbsSolver::solve(const SolveInput& input) {
     return &conflicts[best];
   };
 
+  std::unique_ptr<detail::CorridorReasoner> corridors;
+  if (params_.corridor_reasoning) {
+    corridors = std::make_unique<detail::CorridorReasoner>(inst, input.conflicts);
+  }
+
   std::vector<Child> children;
   while (!open.empty()) {
     if (const StopReason why = input.termination.check(stats.hl_expanded);
@@ -315,6 +324,7 @@ SolveResult CbsSolver::solve(const SolveInput& input) {
           constraintFor(conflict->b, conflict->place_b, motion, conflict->t,
                         inst.roadmap(conflict->b)),
       };
+      bool target_split = false;
       if (params_.target_reasoning) {
         // A target conflict: one agent (the later to arrive when both are) rests at its goal.
         // Either its arrival is later than t, or it rests there at every time from t on, and
@@ -329,6 +339,26 @@ SolveResult CbsSolver::solve(const SolveInput& input) {
           branches[r] = Constraint{resting_agent, ConstraintKind::Length, goal, goal, conflict->t};
           branches[1 - r] = Constraint{
               other, ConstraintKind::AvoidResting, goal, kNoVertex, conflict->t, resting_agent};
+          target_split = true;
+        }
+      }
+      if (corridors && !target_split) {
+        // Two agents crossing a corridor in opposite directions: one of them reaches its far
+        // end late (corridor_reasoning.hpp).
+        const auto ranges = session.timeConflicts([&] {
+          return corridors->branches(
+              *conflict, solution,
+              [&](AgentId a, ConstraintTable& t) {
+                for (std::uint32_t i = id; i != 0; i = nodes[i].parent) {
+                  const Constraint& c = nodes[i].constraint;
+                  if (c.agent == a && c.kind != ConstraintKind::Length) addConstraint(c, t);
+                }
+              },
+              input.termination);
+        });
+        if (ranges) {
+          branches[0] = (*ranges)[0];
+          branches[1] = (*ranges)[1];
         }
       }
       for (const Constraint& c : branches) {

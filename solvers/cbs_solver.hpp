@@ -145,6 +145,7 @@ class CbsSolver : public Solver {
     bool bypass = false;                          ///< "bypass": adopt equal-cost better paths
     CbsHeuristic heuristic = CbsHeuristic::None;  ///< "heuristic": none, cg, dg or wdg
     bool target_reasoning = false;                ///< "target_reasoning": length constraints
+    bool corridor_reasoning = false;              ///< "corridor_reasoning": range constraints
     /// "wdg_nodes": high-level nodes of each pair's two-agent CBS (heuristic=wdg only; >= 1).
     std::uint64_t wdg_nodes = detail::CbsReasoner::kDefaultPairNodeBudget;
 

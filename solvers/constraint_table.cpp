@@ -51,6 +51,8 @@ void ConstraintTable::requireArrivalAfter(Timestep t) {
 void ConstraintTable::add(const Constraint& c, const Roadmap& roadmap) {
   if (c.kind == ConstraintKind::Vertex) {
     forbidVertex(c.from, c.t);
+  } else if (c.kind == ConstraintKind::Range) {
+    for (Timestep t = 0; t <= c.t; ++t) forbidVertex(c.from, t);
   } else if (c.kind == ConstraintKind::Length) {
     requireArrivalAfter(c.t);
   } else if (c.kind == ConstraintKind::AvoidResting) {

@@ -48,7 +48,8 @@ class ConstraintTable {
   /// table to SpaceTimeAStar.
   void requireArrivalAfter(Timestep t);
   /// Adds a CBS constraint (of this table's agent) on `roadmap`: a vertex, edge or wait
-  /// constraint, or a length constraint (requireArrivalAfter). Throws std::invalid_argument for
+  /// constraint, a range constraint (one vertex at every time in [0, t]), or a length
+  /// constraint (requireArrivalAfter). Throws std::invalid_argument for
   /// an edge constraint on a non-edge and for ConstraintKind::AvoidResting, which needs the
   /// conflict model (addResting in reservation.hpp).
   void add(const Constraint& c, const Roadmap& roadmap);

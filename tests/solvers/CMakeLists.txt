@@ -9,3 +9,4 @@ mrmp_add_test(solvers_cbs_improvements_test SOURCES cbs_improvements_test.cpp LI
 mrmp_add_test(solvers_cbs_target_test SOURCES cbs_target_test.cpp LIBS mrmp::envs mrmp::solvers)
 mrmp_add_test(solvers_low_level_test SOURCES low_level_test.cpp LIBS mrmp::envs mrmp::solvers)
 mrmp_add_test(solvers_pbs_params_test SOURCES pbs_params_test.cpp LIBS mrmp::envs mrmp::solvers)
+mrmp_add_test(solvers_cbs_corridor_test SOURCES cbs_corridor_test.cpp LIBS mrmp::envs mrmp::solvers)

@@ -80,7 +80,11 @@ std::vector<Variant> variants() {
           {"cbs", {{"target_reasoning", "true"}, {"bypass", "true"}, {"heuristic", "cg"}}},
           {"cbsh", {{"target_reasoning", "false"}}},
           {"cbsh", {{"wdg_nodes", "1"}}},
-          {"cbsh", {{"wdg_nodes", "64"}}}};
+          {"cbsh", {{"wdg_nodes", "64"}}},
+          {"cbs", {{"corridor_reasoning", "true"}}},
+          {"cbs", {{"corridor_reasoning", "true"}, {"low_level", "sipp"}}},
+          {"cbs", {{"corridor_reasoning", "true"}, {"target_reasoning", "true"}}},
+          {"cbsh", {{"corridor_reasoning", "true"}}}};
 }
 
 std::string describe(const Variant& v) {

@@ -1,0 +1,194 @@
+// Corridor reasoning: the corridors of a roadmap, the range constraint in the constraint table,
+// and CBS's corridor branches on instances where agents cross a corridor in opposite
+// directions. Random instances against vanilla CBS are in cbs_improvements_test.cpp.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "grid_instances.hpp"
+#include "mrmp/constraint.hpp"
+#include "mrmp/solvers/constraint_table.hpp"
+#include "mrmp/solvers/corridor_reasoning.hpp"
+#include "mrmp/solvers/solver_registry.hpp"
+#include "solve_check.hpp"
+
+namespace mrmp {
+namespace {
+
+using detail::CorridorMap;
+using testing::Cells;
+using testing::expectValid;
+using testing::gridProblem;
+using testing::parseRows;
+using testing::solveWith;
+
+// Two rooms joined by a corridor of three cells, (3, 1) to (5, 1).
+GridMap twoRooms() {
+  return parseRows({"...@@@...",  //
+                    ".........",  //
+                    "...@@@..."});
+}
+
+TEST(CorridorMap, FindsTheChainBetweenTwoRoomsAndItsEnds) {
+  const Problem p = gridProblem(twoRooms(), 1, {{0, 1, 8, 1}});
+  const Roadmap& r = p.instance.roadmap(0);
+  const CorridorMap map(r);
+  // The three middle cells have exactly two neighbours; so do the rooms' corner cells, each a
+  // corridor of its own between two border cells.
+  auto vertexAt = [&](int x, int y) { return p.setting->grid->cellVertex(x, y); };
+  const std::uint32_t id = map.corridorOf(vertexAt(4, 1));
+  ASSERT_NE(id, CorridorMap::kNone);
+  EXPECT_EQ(map.corridorOf(vertexAt(3, 1)), id);
+  EXPECT_EQ(map.corridorOf(vertexAt(5, 1)), id);
+  EXPECT_EQ(map.corridorOf(vertexAt(2, 1)), CorridorMap::kNone);
+  EXPECT_EQ(map.corridorOf(vertexAt(6, 1)), CorridorMap::kNone);
+  const CorridorMap::Corridor& c = map.corridor(id);
+  ASSERT_EQ(c.chain.size(), 3u);
+  EXPECT_EQ(c.length(), 4);
+  EXPECT_TRUE(c.unit);
+  const VertexId ends[2] = {vertexAt(2, 1), vertexAt(6, 1)};
+  EXPECT_TRUE((c.end[0] == ends[0] && c.end[1] == ends[1]) ||
+              (c.end[0] == ends[1] && c.end[1] == ends[0]));
+  // The chain runs from one end to the other.
+  const VertexId first = c.end[0] == ends[0] ? vertexAt(3, 1) : vertexAt(5, 1);
+  EXPECT_EQ(c.chain.front(), first);
+  // A cell with three free neighbours is never in a corridor.
+  EXPECT_EQ(map.corridorOf(vertexAt(1, 1)), CorridorMap::kNone);
+}
+
+TEST(CorridorMap, RingsAndOpenSpaceHaveNoCorridor) {
+  // A ring of degree-2 cells around a block: no ends, so no corridor.
+  const Problem ring = gridProblem(parseRows({"...", ".@.", "..."}), 1, {{0, 0, 2, 2}});
+  EXPECT_EQ(CorridorMap(ring.instance.roadmap(0)).size(), 0u);
+  // A 3 x 3 open room: the corners have two neighbours but both are ends of degree 3, and a
+  // chain whose two ends are distinct still is a corridor: one per corner.
+  const Problem open = gridProblem(GridMap(3, 3), 1, {{0, 0, 2, 2}});
+  const CorridorMap m(open.instance.roadmap(0));
+  EXPECT_EQ(m.size(), 4u);
+  for (std::size_t i = 0; i < m.size(); ++i) EXPECT_EQ(m.corridor(i).chain.size(), 1u);
+}
+
+TEST(CorridorConstraintTable, RangeForbidsTheVertexUpToItsTime) {
+  const Problem p = gridProblem(twoRooms(), 1, {{0, 1, 8, 1}});
+  const Roadmap& r = p.instance.roadmap(0);
+  const VertexId v = p.setting->grid->cellVertex(4, 1);
+  ConstraintTable table(v);
+  table.add(Constraint{0, ConstraintKind::Range, v, v, 3}, r);
+  for (Timestep t = 0; t <= 3; ++t) EXPECT_TRUE(table.vertexForbidden(v, t)) << t;
+  EXPECT_FALSE(table.vertexForbidden(v, 4));
+  EXPECT_FALSE(table.waitForbidden(v, 1));
+  EXPECT_EQ(table.goalFreeFrom(), 4);  // at its goal: the agent arrives after the range
+}
+
+// The agents in the two rooms swap sides through the corridor.
+std::vector<Cells> swapThroughCorridor() { return {{1, 1, 7, 1}, {7, 1, 1, 1}}; }
+
+TEST(CbsCorridor, OneSplitResolvesTwoAgentsCrossingACorridor) {
+  const Problem p = gridProblem(twoRooms(), 1, swapThroughCorridor());
+  const SolveResult vanilla = solveWith("cbs", p, 20);
+  const SolveResult corridor = solveWith("cbs", p, 20, {{"corridor_reasoning", "true"}});
+  ASSERT_TRUE(vanilla.solved());
+  ASSERT_TRUE(corridor.solved());
+  expectValid(p, corridor);
+  EXPECT_EQ(sumOfCosts(corridor.solution), sumOfCosts(vanilla.solution));
+  // One agent must wait for the other to leave the corridor: vanilla CBS tries every place and
+  // time of the meeting; the corridor branches decide which agent goes first at once.
+  EXPECT_LE(corridor.stats.hl_expanded, 3u);
+  EXPECT_GT(vanilla.stats.hl_expanded, 3 * corridor.stats.hl_expanded);
+}
+
+TEST(CbsCorridor, OptimalWithEveryLowLevelAndResolution) {
+  // The two rooms joined also by a longer corridor below, with a third agent, at r = 1; the two
+  // rooms alone at r = 2, where footprints on neighbouring lattice points collide.
+  const GridMap detour = parseRows({"...@@@...",  //
+                                    ".........",  //
+                                    "...@@@...",  //
+                                    ".@@@@@@@.",  //
+                                    "........."});
+  const std::vector<std::pair<Problem, std::string>> cases = [&] {
+    std::vector<std::pair<Problem, std::string>> c;
+    c.emplace_back(gridProblem(detour, 1, {{1, 1, 7, 1}, {7, 1, 1, 1}, {0, 0, 8, 0}}), "detour");
+    c.emplace_back(gridProblem(twoRooms(), 2, swapThroughCorridor()), "two rooms r=2");
+    return c;
+  }();
+  for (const auto& [p, name] : cases) {
+    const SolveResult vanilla = solveWith("cbs", p, 30, {{"low_level", "sipp"}});
+    ASSERT_TRUE(vanilla.solved()) << name;
+    for (const char* low_level : {"astar", "sipp"}) {
+      SCOPED_TRACE(name + " " + low_level);
+      const SolveResult res =
+          solveWith("cbs", p, 30, {{"corridor_reasoning", "true"}, {"low_level", low_level}});
+      ASSERT_TRUE(res.solved());
+      expectValid(p, res);
+      EXPECT_EQ(sumOfCosts(res.solution), sumOfCosts(vanilla.solution));
+      EXPECT_LT(res.stats.hl_expanded, vanilla.stats.hl_expanded);
+    }
+  }
+}
+
+// Random narrow maps (a third of the cells blocked, so corridors everywhere) at r = 1 and 2:
+// corridor reasoning, alone and in cbsh, keeps vanilla CBS's optimal cost.
+TEST(CbsCorridor, OptimalOnRandomNarrowMaps) {
+  std::mt19937_64 rng(21);
+  int compared = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const int r = trial % 4 == 3 ? 2 : 1;
+    const int w = r == 1 ? 7 : 5, h = r == 1 ? 5 : 3, agents = r == 1 ? 4 : 2;
+    GridMap map(w, h);
+    for (int k = 0; k < w * h / 3; ++k) map.setBlocked(int(rng() % w), int(rng() % h));
+    std::vector<std::pair<int, int>> free_cells;
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) {
+        if (map.passable(x, y)) free_cells.emplace_back(x, y);
+      }
+    }
+    if (int(free_cells.size()) < 2 * agents) continue;
+    std::shuffle(free_cells.begin(), free_cells.end(), rng);
+    std::vector<Cells> cells;
+    for (int a = 0; a < agents; ++a) {
+      const auto s = free_cells[a], g = free_cells[agents + a];
+      cells.push_back({s.first, s.second, g.first, g.second});
+    }
+    Problem p;
+    try {
+      p = gridProblem(map, r, cells);
+    } catch (const InputError&) {
+      continue;  // an unreachable goal: not a test instance
+    }
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    const SolveResult vanilla = solveWith("cbs", p, 2, {{"low_level", "sipp"}});
+    if (!vanilla.solved()) continue;  // unsolvable, or too hard for a unit test
+    for (const auto& [solver, params] : std::vector<std::pair<std::string, ParamList>>{
+             {"cbs", {{"corridor_reasoning", "true"}}},
+             {"cbs", {{"corridor_reasoning", "true"}, {"low_level", "sipp"}}},
+             {"cbsh", {{"corridor_reasoning", "true"}}}}) {
+      const SolveResult res = solveWith(solver, p, 20, params);
+      ASSERT_TRUE(res.solved()) << solver;
+      expectValid(p, res);
+      EXPECT_EQ(sumOfCosts(res.solution), sumOfCosts(vanilla.solution)) << solver;
+    }
+    ++compared;
+  }
+  EXPECT_GE(compared, 20);
+}
+
+TEST(CbsCorridor, ParameterIsParsedAndRecorded) {
+  auto has = [](const ParamList& l, const std::string& k) {
+    return std::any_of(l.begin(), l.end(), [&](const auto& kv) { return kv.first == k; });
+  };
+  EXPECT_FALSE(has(makeSolver("cbs")->params(), "corridor_reasoning"));
+  const ParamList on = makeSolver("cbs", {{"corridor_reasoning", "true"}})->params();
+  EXPECT_NE(std::find(on.begin(), on.end(),
+                      std::make_pair(std::string("corridor_reasoning"), std::string("true"))),
+            on.end());
+  EXPECT_THROW(makeSolver("cbs", {{"corridor_reasoning", "maybe"}}), InputError);
+  EXPECT_THROW(makeSolver("cbswp", {{"corridor_reasoning", "true"}}), InputError);
+}
+
+}  // namespace
+}  // namespace mrmp
