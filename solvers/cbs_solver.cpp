@@ -245,6 +245,11 @@ SolveResult CbsSolver::solve(const SolveInput& input) {
       return 0;
     });
   };
+  std::unique_ptr<detail::CorridorReasoner> corridors;
+  if (params_.corridor_reasoning) {
+    corridors = std::make_unique<detail::CorridorReasoner>(inst, input.conflicts);
+  }
+
   // Whether a conflict is a target conflict (target reasoning): an agent rests at its goal then.
   auto isTarget = [&](const Conflict& c) {
     return arrivalTime(solution[c.a]) <= c.t || arrivalTime(solution[c.b]) <= c.t;
@@ -255,24 +260,25 @@ SolveResult CbsSolver::solve(const SolveInput& input) {
     if (!params_.prioritize_conflicts) {
       return &*std::min_element(conflicts.begin(), conflicts.end(), earlier);
     }
+    // Among equally cardinal conflicts: target conflicts, then corridor conflicts, then time.
+    auto kind = [&](const Conflict& c) {
+      if (params_.target_reasoning && isTarget(c)) return 0;
+      if (corridors && corridors->inCorridor(c)) return 1;
+      return 2;
+    };
     std::size_t best = 0;
-    bool best_target = params_.target_reasoning && isTarget(conflicts[0]);
+    int best_kind = kind(conflicts[0]);
     for (std::size_t i = 1; i < conflicts.size(); ++i) {
       if (classes[i] > classes[best]) continue;
-      const bool target = params_.target_reasoning && isTarget(conflicts[i]);
-      if (classes[i] < classes[best] || (target && !best_target) ||
-          (target == best_target && earlier(conflicts[i], conflicts[best]))) {
+      const int k = kind(conflicts[i]);
+      if (classes[i] < classes[best] || k < best_kind ||
+          (k == best_kind && earlier(conflicts[i], conflicts[best]))) {
         best = i;
-        best_target = target;
+        best_kind = k;
       }
     }
     return &conflicts[best];
   };
-
-  std::unique_ptr<detail::CorridorReasoner> corridors;
-  if (params_.corridor_reasoning) {
-    corridors = std::make_unique<detail::CorridorReasoner>(inst, input.conflicts);
-  }
 
   std::vector<Child> children;
   while (!open.empty()) {

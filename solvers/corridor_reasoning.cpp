@@ -183,12 +183,10 @@ Timestep firstVisit(const Path& path, VertexId v) {
 
 }  // namespace
 
-std::optional<std::array<Constraint, 2>> CorridorReasoner::branches(
-    const Conflict& conflict, const Solution& solution, const AddConstraints& add,
-    const Termination& termination) {
+std::uint32_t CorridorReasoner::corridorOfConflict(const Conflict& conflict) {
   const AgentId a = conflict.a, b = conflict.b;
   const Roadmap& roadmap = instance_.roadmap(a);
-  if (&instance_.roadmap(b) != &roadmap) return std::nullopt;
+  if (&instance_.roadmap(b) != &roadmap) return CorridorMap::kNone;
   RoadmapCorridors& rc = corridorsOf(roadmap);
   // One place inside a corridor, the other inside it or at one of its ends (with footprints,
   // an agent at an end may already collide with one inside).
@@ -198,7 +196,7 @@ std::optional<std::array<Constraint, 2>> CorridorReasoner::branches(
     id = corridorAt(rc, roadmap, conflict.place_b);
     other = &conflict.place_a;
   }
-  if (id == CorridorMap::kNone) return std::nullopt;
+  if (id == CorridorMap::kNone) return CorridorMap::kNone;
   const CorridorMap::Corridor& c = rc.map.corridor(id);
   auto touches = [&](VertexId v) {
     return rc.map.corridorOf(v) == id || v == c.end[0] || v == c.end[1];
@@ -206,12 +204,30 @@ std::optional<std::array<Constraint, 2>> CorridorReasoner::branches(
   if (other->atVertex()
           ? !touches(other->vertex)
           : !touches(roadmap.source(other->edge)) && !touches(roadmap.target(other->edge))) {
-    return std::nullopt;
+    return CorridorMap::kNone;
   }
-  if (!c.unit || !pointConflicts(rc, id, a, b)) return std::nullopt;
-  const long long length = c.length();
+  if (!c.unit || !pointConflicts(rc, id, a, b)) return CorridorMap::kNone;
   const VertexId start_a = instance_.agents[a].start, start_b = instance_.agents[b].start;
-  if (rc.map.corridorOf(start_a) == id || rc.map.corridorOf(start_b) == id) return std::nullopt;
+  if (rc.map.corridorOf(start_a) == id || rc.map.corridorOf(start_b) == id) {
+    return CorridorMap::kNone;
+  }
+  return id;
+}
+
+bool CorridorReasoner::inCorridor(const Conflict& conflict) {
+  return corridorOfConflict(conflict) != CorridorMap::kNone;
+}
+
+std::optional<std::array<Constraint, 2>> CorridorReasoner::branches(
+    const Conflict& conflict, const Solution& solution, const AddConstraints& add,
+    const Termination& termination) {
+  const std::uint32_t id = corridorOfConflict(conflict);
+  if (id == CorridorMap::kNone) return std::nullopt;
+  const AgentId a = conflict.a, b = conflict.b;
+  RoadmapCorridors& rc = corridorsOf(instance_.roadmap(a));
+  const CorridorMap::Corridor& c = rc.map.corridor(id);
+  const VertexId start_a = instance_.agents[a].start, start_b = instance_.agents[b].start;
+  const long long length = c.length();
   for (int o = 0; o < 2; ++o) {
     // a crosses from x to y, b from y to x.
     const VertexId x = c.end[o], y = c.end[1 - o];

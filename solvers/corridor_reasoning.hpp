@@ -87,6 +87,11 @@ class CorridorReasoner {
   /// The corridor branches of `conflict` in `solution`: a range constraint for each agent
   /// (ConstraintKind::Range), or nothing when the conflict is not two agents crossing one
   /// corridor of a shared roadmap in opposite directions, with current paths that break both.
+  /// Whether `conflict` is between two agents on one roadmap, one inside a corridor and the
+  /// other inside it or at its ends, neither starting inside it, under a conflict model that
+  /// allows corridor reasoning there (cheap: no search; branches() may still find nothing).
+  bool inCorridor(const Conflict& conflict);
+
   /// `add(a, table)` adds agent a's constraints of the node to `table`, except its length
   /// constraints; the bounds' searches check `termination`.
   using AddConstraints = std::function<void(AgentId, ConstraintTable&)>;
@@ -97,6 +102,8 @@ class CorridorReasoner {
 
  private:
   struct RoadmapCorridors;
+  // The corridor of a conflict as inCorridor() defines it, or CorridorMap::kNone.
+  std::uint32_t corridorOfConflict(const Conflict& conflict);
   RoadmapCorridors& corridorsOf(const Roadmap& roadmap);
   // Whether agents a and b collide on every vertex and when swapping on every edge of corridor
   // `id` (cached per pair of robot types).
