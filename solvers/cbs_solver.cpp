@@ -51,6 +51,7 @@ CbsSolver::Params CbsSolver::Params::cbsh() {
   p.bypass = true;
   p.heuristic = CbsHeuristic::Wdg;
   p.target_reasoning = true;
+  p.corridor_reasoning = true;
   return p;
 }
 

@@ -155,7 +155,8 @@ class CbsSolver : public Solver {
     /// value, naming `solver`.
     static Params fromList(const ParamList& list, const Params& defaults,
                            const std::string& solver);
-    /// The defaults of "cbsh": prioritize_conflicts, bypass, heuristic=wdg, target_reasoning.
+    /// The defaults of "cbsh": prioritize_conflicts, bypass, heuristic=wdg, target_reasoning,
+    /// corridor_reasoning.
     static Params cbsh();
     /// The parameters as key/value pairs; the improvements are listed only when on.
     ParamList toList() const;

@@ -166,7 +166,7 @@ TEST(CbsCorridor, OptimalOnRandomNarrowMaps) {
     for (const auto& [solver, params] : std::vector<std::pair<std::string, ParamList>>{
              {"cbs", {{"corridor_reasoning", "true"}}},
              {"cbs", {{"corridor_reasoning", "true"}, {"low_level", "sipp"}}},
-             {"cbsh", {{"corridor_reasoning", "true"}}}}) {
+             {"cbsh", {}}}) {
       const SolveResult res = solveWith(solver, p, 20, params);
       ASSERT_TRUE(res.solved()) << solver;
       expectValid(p, res);

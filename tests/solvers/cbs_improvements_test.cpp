@@ -84,7 +84,7 @@ std::vector<Variant> variants() {
           {"cbs", {{"corridor_reasoning", "true"}}},
           {"cbs", {{"corridor_reasoning", "true"}, {"low_level", "sipp"}}},
           {"cbs", {{"corridor_reasoning", "true"}, {"target_reasoning", "true"}}},
-          {"cbsh", {{"corridor_reasoning", "true"}}}};
+          {"cbsh", {{"corridor_reasoning", "false"}}}};
 }
 
 std::string describe(const Variant& v) {
@@ -277,6 +277,7 @@ TEST(CbsImprovements, ParametersAreParsedAndRecorded) {
   EXPECT_TRUE(has(params, "bypass", "true"));
   EXPECT_TRUE(has(params, "heuristic", "wdg"));
   EXPECT_TRUE(has(params, "target_reasoning", "true"));
+  EXPECT_TRUE(has(params, "corridor_reasoning", "true"));
   EXPECT_TRUE(has(params, "wdg_nodes", "4"));
   EXPECT_TRUE(has(makeSolver("cbsh", {{"wdg_nodes", "16"}})->params(), "wdg_nodes", "16"));
   // Listed only with wdg, the only heuristic that uses it.
