@@ -67,14 +67,37 @@
 ///   room-32-32-4, maze-32-32-2, den312d at r = 1 and 2, 10 to 40 agents, 20 s) the same 10
 ///   solved, with 0.97 - 1.0 of vanilla's nodes.
 ///
+/// - "corridor_reasoning" (Li, Gange, Harabor, Stuckey, Ma, Koenig, "New Techniques for Pairwise
+///   Symmetry Breaking in Multi-Agent Path Finding", ICAPS 2020), generalised from grids to any
+///   roadmap (solvers/corridor_reasoning.hpp): a corridor is a chain of degree-2 vertices between
+///   two end vertices; where the conflict model makes every same-vertex and every swapping
+///   configuration of the two agents' robot types in it a conflict and its edges take one
+///   timestep, two agents crossing it in opposite directions cannot overlap in time. A conflict
+///   with one place inside a corridor and the other inside it or at an end, neither agent
+///   starting inside, splits into "a is not at its exit end at any time <= T_a" and the same for
+///   b (range constraints, ConstraintKind::Range; T from the earliest times each agent can reach
+///   each end under its constraints, through or around the corridor); every solution has one or
+///   the other. It applies only when both current paths break their range constraint (so both
+///   children differ from the node); otherwise the conflict splits as usual. Footprint conflicts
+///   at r >= 2 keep it correct (any collision model that includes same-vertex and swap
+///   conflicts does), and PRM chains qualify when their edges take one timestep. With
+///   prioritize_conflicts, corridor conflicts go after target conflicts and before the others
+///   among equally cardinal ones. Measured (mrmp solve -s cbsh, room-32-32-4 at r = 1, 20 s,
+///   one run, load average 1-2 on 2 cores): scenario 2 with 28 agents and scenario 3 with 28 ran
+///   out of time without it (43,906 and 44,398 nodes) and solved with it (3,407 nodes in 2.0 s,
+///   5,470 in 2.4 s); scenario 1 with 32 agents: 442 nodes -> 217 before the preference; with it,
+///   scenario 1 with 36 and scenario 2 with 32 solved where cbsh without corridors ran out of
+///   time. On den312d, maze-32-32-2 and random-32-32-10 the node counts changed by -15 % to +14 %
+///   on the instances at the frontier tried (den312d 56 agents, maze 28, random 72 - 92).
+///
 /// Not implemented: disjoint splitting (Li et al. 2019: with conflicts between different places,
 /// the positive constraint "a must be at place_a" does not imply that b must avoid place_b, so
 /// each branch must carry the other agent's whole set of conflicting places - not done), and
-/// rectangle / corridor symmetry reasoning, which is specific to 4-connected unit grids with
-/// vertex and swap conflicts, not our roadmaps and footprint conflicts.
+/// rectangle symmetry reasoning, which relies on Manhattan-optimal paths on a 4-connected unit
+/// grid with vertex and swap conflicts, not on our roadmaps and footprint conflicts.
 ///
-/// Registry name "cbsh": this class with prioritize_conflicts, bypass, heuristic=wdg and
-/// target_reasoning. With
+/// Registry name "cbsh": this class with prioritize_conflicts, bypass, heuristic=wdg,
+/// target_reasoning and corridor_reasoning. With
 /// dg instead of wdg it was the best combination measured first (random-32-32-10, room-32-32-4,
 /// maze-32-32-2 at r = 1 and 2, scenarios 1-2, 10 to 30 agents, 20 s each, one run on a loaded
 /// machine): it solved 27 of 28 instances (vanilla 23, prioritisation or bypass alone 23-25, cg
