@@ -331,8 +331,11 @@ CbsReasoner::CbsReasoner(const Instance& instance, const ConflictChecker& checke
       plan_(std::move(plan)) {}
 
 const Mdd& CbsReasoner::mdd(AgentId a, std::uint32_t cnode, Timestep cost) {
+  // Keyed by the constraint node; rebuilt when the agent's cost there differs (a disjoint
+  // split's positive constraint on another agent can raise it below its constraint node).
   auto& slot = mdds_[(std::uint64_t(a) << 32) | cnode];
-  if (!slot) {
+  if (!slot || slot->cost() != cost) {
+    if (slot) mdd_size_ -= slot->size();
     const DistanceTable& d = distances_(a);
     table_.reset(d.goal());
     fill_(a, cnode, table_);
@@ -361,9 +364,15 @@ Cardinality CbsReasoner::classify(const Conflict& c, const Mdd& ma, const Mdd& m
   return ca || cb ? Cardinality::SemiCardinal : Cardinality::NonCardinal;
 }
 
-long long CbsReasoner::pairWeight(AgentId a, std::uint32_t na, AgentId b, std::uint32_t nb) {
-  auto [slot, added] = weights_.emplace(std::make_tuple(a, na, b, nb), 1);
-  if (!added || !plan_) return slot->second;
+long long CbsReasoner::pairWeight(AgentId a, std::uint32_t na, AgentId b, std::uint32_t nb,
+                                  long long cost) {
+  // The cache holds the pair's bound on its least sum of costs, or kNoBound (weight 1).
+  constexpr long long kNoBound = -1;
+  auto [slot, added] = weights_.emplace(std::make_tuple(a, na, b, nb), kNoBound);
+  auto weight = [&] {
+    return slot->second == kNoBound ? 1 : std::max<long long>(1, slot->second - cost);
+  };
+  if (!added || !plan_) return weight();
   // A two-agent CBS under both agents' constraints at na and nb: best first by cost, then the
   // newest node; each node adds one constraint over its parent.
   struct PairNode {
@@ -411,18 +420,18 @@ long long CbsReasoner::pairWeight(AgentId a, std::uint32_t na, AgentId b, std::u
   using Entry = std::pair<long long, std::int64_t>;  // cost, -id: least cost, then newest
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
   open.push({base, 0});
-  long long weight = 1;  // the open list ran empty: no solution below the node at all
+  // The open list running empty (no solution below the node at all) leaves kNoBound: weight 1.
   for (std::uint64_t expanded = 0; !open.empty(); ++expanded) {
-    const auto [cost, minus_id] = open.top();
-    if (expanded == pair_nodes_) {  // every solution of the pair costs at least `cost`
-      weight = std::max<long long>(1, cost - base);
+    const auto [least, minus_id] = open.top();
+    if (expanded == pair_nodes_) {  // every solution of the pair costs at least `least`
+      slot->second = least;
       break;
     }
     open.pop();
     const auto id = std::uint32_t(-minus_id);
     Conflict c;
     if (!firstConflict(nodes[id].path[0], nodes[id].path[1], c)) {
-      weight = std::max<long long>(1, cost - base);
+      slot->second = least;
       break;
     }
     const bool motion = c.kind == ConflictKind::Motion;
@@ -431,7 +440,7 @@ long long CbsReasoner::pairWeight(AgentId a, std::uint32_t na, AgentId b, std::u
                                            instance_.roadmap(agent[k]));
       LowLevelResult r = plan(k, id, &con);
       if (r.status == LowLevelStatus::NoPath) continue;
-      if (r.status != LowLevelStatus::Found) return slot->second = 1;  // cut: no bound
+      if (r.status != LowLevelStatus::Found) return 1;  // cut: no bound (kNoBound stays)
       PairNode child{id, con, {nodes[id].path[0], nodes[id].path[1]}, 0};
       child.path[k] = std::move(r.path);
       child.cost = arrivalTime(child.path[0]) + arrivalTime(child.path[1]);
@@ -439,7 +448,7 @@ long long CbsReasoner::pairWeight(AgentId a, std::uint32_t na, AgentId b, std::u
       open.push({nodes.back().cost, -std::int64_t(nodes.size() - 1)});
     }
   }
-  return slot->second = weight;
+  return weight();
 }
 
 long long CbsReasoner::heuristic(CbsHeuristic kind, const std::vector<Conflict>& conflicts,
@@ -453,7 +462,8 @@ long long CbsReasoner::heuristic(CbsHeuristic kind, const std::vector<Conflict>&
       const Conflict& c = conflicts[i];
       const std::uint32_t na = cnode(c.a), nb = cnode(c.b);
       if (classes[i] != Cardinality::Cardinal) {
-        auto [it, added] = dependent_.emplace(std::make_tuple(c.a, na, c.b, nb), false);
+        auto [it, added] =
+            dependent_.emplace(std::make_tuple(c.a, na, cost(c.a), c.b, nb, cost(c.b)), false);
         if (added) {
           it->second =
               mddsAlwaysConflict(collisions_, instance_.roadmap(c.a), c.a, mdd(c.a, na, cost(c.a)),
@@ -461,7 +471,7 @@ long long CbsReasoner::heuristic(CbsHeuristic kind, const std::vector<Conflict>&
         }
         if (!it->second) continue;
       }
-      weighted.emplace_back(c.a, c.b, pairWeight(c.a, na, c.b, nb));
+      weighted.emplace_back(c.a, c.b, pairWeight(c.a, na, c.b, nb, cost(c.a) + cost(c.b)));
     }
     return minimumWeightedVertexCover(weighted);
   }
@@ -474,7 +484,8 @@ long long CbsReasoner::heuristic(CbsHeuristic kind, const std::vector<Conflict>&
     }
     if (kind != CbsHeuristic::Dg) continue;
     const std::uint32_t na = cnode(c.a), nb = cnode(c.b);
-    auto [it, added] = dependent_.emplace(std::make_tuple(c.a, na, c.b, nb), false);
+    auto [it, added] =
+        dependent_.emplace(std::make_tuple(c.a, na, cost(c.a), c.b, nb, cost(c.b)), false);
     if (added) {
       it->second =
           mddsAlwaysConflict(collisions_, instance_.roadmap(c.a), c.a, mdd(c.a, na, cost(c.a)),

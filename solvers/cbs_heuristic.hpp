@@ -145,9 +145,13 @@ class CbsReasoner {
   /// The cardinality of conflict `c` given both agents' MDDs.
   static Cardinality classify(const Conflict& c, const Mdd& ma, const Mdd& mb) noexcept;
 
-  /// The WDG weight of dependent agents a and b at constraint nodes `na`, `nb` (cached): a
-  /// lower bound, at least 1, on the rise of their sum of costs (see the file comment).
-  long long pairWeight(AgentId a, std::uint32_t na, AgentId b, std::uint32_t nb);
+  /// The WDG weight of dependent agents a and b at constraint nodes `na`, `nb`, whose current
+  /// costs add up to `cost`: a lower bound, at least 1, on the rise of their sum of costs (see
+  /// the file comment), from a cached lower bound on the pair's least sum of costs under their
+  /// constraints at na and nb. (An agent's cost may exceed its optimum under those constraints
+  /// when a node below them adds constraints on it without being its constraint node, as a
+  /// disjoint split's positive constraint does for the other agents.)
+  long long pairWeight(AgentId a, std::uint32_t na, AgentId b, std::uint32_t nb, long long cost);
 
   /// The heuristic of a node whose conflicts (one per pair of agents) are `conflicts`, with
   /// cardinalities `classes`; `cnode(a)` and `cost(a)` give agent a's constraint node and cost.
@@ -165,7 +169,9 @@ class CbsReasoner {
   std::unordered_map<std::uint64_t, std::unique_ptr<Mdd>> mdds_;
   std::size_t mdd_size_ = 0;
   PlaceCollisions collisions_;
-  std::map<std::tuple<AgentId, std::uint32_t, AgentId, std::uint32_t>, bool> dependent_;
+  // (a, its constraint node, its cost, b, ...): whether the two agents' MDDs always conflict.
+  std::map<std::tuple<AgentId, std::uint32_t, Timestep, AgentId, std::uint32_t, Timestep>, bool>
+      dependent_;
   Planner plan_;
   std::map<std::tuple<AgentId, std::uint32_t, AgentId, std::uint32_t>, long long> weights_;
   std::uint64_t pair_nodes_ = kDefaultPairNodeBudget;
