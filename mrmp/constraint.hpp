@@ -21,12 +21,16 @@ enum class ConstraintKind : std::uint8_t {
   AvoidResting,
   /// The agent may not be at vertex `from` at any time in [0, t] (corridor reasoning).
   Range,
+  /// The agent must be at vertex `from` at time t and, unless `to` is kNoVertex, at `to` at
+  /// t + 1 (waiting when to == from, else traversing that edge of one timestep); every other
+  /// agent must keep off the places and motions that conflict with it then (disjoint splitting).
+  Positive,
 };
 
 /// Forbids one agent one vertex at one time, or one edge (or wait) started at one time; or, for
 /// target reasoning, bounds its arrival time from below (Length), or keeps it away from another
 /// agent resting at its goal from t on (AvoidResting); or forbids it one vertex at every time up
-/// to t (Range).
+/// to t (Range); or requires it at one place at one time (Positive).
 struct Constraint {
   AgentId agent = 0;
   ConstraintKind kind = ConstraintKind::Vertex;

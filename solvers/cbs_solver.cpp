@@ -4,6 +4,7 @@
 #include <map>
 #include <memory>
 #include <numeric>
+#include <optional>
 #include <queue>
 
 #include "mrmp/constraint.hpp"
@@ -22,10 +23,10 @@ CbsSolver::Params CbsSolver::Params::fromList(const ParamList& list) {
 
 CbsSolver::Params CbsSolver::Params::fromList(const ParamList& list, const Params& defaults,
                                               const std::string& solver) {
-  rejectUnknown(
-      solver, list,
-      {"ll_max_expansions", "hl_conflict_ties", "ll_cat", "prioritize_conflicts", "bypass",
-       "heuristic", "low_level", "target_reasoning", "corridor_reasoning", "wdg_nodes"});
+  rejectUnknown(solver, list,
+                {"ll_max_expansions", "hl_conflict_ties", "ll_cat", "prioritize_conflicts",
+                 "bypass", "heuristic", "low_level", "target_reasoning", "corridor_reasoning",
+                 "disjoint_splitting", "wdg_nodes"});
   Params p = defaults;
   for (const auto& [k, v] : list) {
     if (k == "ll_max_expansions") p.low_level.max_expansions = parseUnsigned(k, v);
@@ -35,6 +36,7 @@ CbsSolver::Params CbsSolver::Params::fromList(const ParamList& list, const Param
     if (k == "bypass") p.bypass = parseBool(k, v);
     if (k == "target_reasoning") p.target_reasoning = parseBool(k, v);
     if (k == "corridor_reasoning") p.corridor_reasoning = parseBool(k, v);
+    if (k == "disjoint_splitting") p.disjoint_splitting = parseBool(k, v);
     if (k == "wdg_nodes") {
       p.wdg_nodes = parseUnsigned(k, v);
       if (p.wdg_nodes == 0) throw InputError("parameter 'wdg_nodes': expected 1 or more, got 0");
@@ -67,6 +69,7 @@ ParamList CbsSolver::Params::toList() const {
   if (heuristic == CbsHeuristic::Wdg) list.emplace_back("wdg_nodes", std::to_string(wdg_nodes));
   if (target_reasoning) list.emplace_back("target_reasoning", "true");
   if (corridor_reasoning) list.emplace_back("corridor_reasoning", "true");
+  if (disjoint_splitting) list.emplace_back("disjoint_splitting", "true");
   if (low_level.kind != LowLevelKind::AStar) {
     list.emplace_back("low_level", lowLevelName(low_level.kind));
   }
@@ -109,7 +112,44 @@ struct Child {
   std::uint32_t path;
   long long cost;
   std::vector<Conflict> conflicts;
+  std::vector<std::pair<AgentId, std::uint32_t>> adopted;  // a positive child's replanned agents
 };
+
+// Whether `path` of an agent on `roadmap` does something `reservations` forbid.
+bool violates(const Roadmap& roadmap, const Path& path,
+              const std::vector<Reservation>& reservations) {
+  for (const Reservation& r : reservations) {
+    if (r.t < 0) continue;
+    PathCursor cursor(roadmap, path);
+    if (r.kind == Reservation::Kind::Vertex) {
+      const Place p = cursor.stateAt(r.t);
+      if (p.atVertex() && p.vertex == r.id) return true;
+    } else {
+      const Place m = cursor.motionAt(r.t);
+      if (r.kind == Reservation::Kind::Wait ? m.atVertex() && m.vertex == r.id
+                                            : !m.atVertex() && m.edge == r.id && m.step == 0) {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+// The positive constraint of disjoint splitting that keeps `agent` at `place` (a state at t, or
+// a motion over [t, t+1]): at a vertex, waiting there, or on an edge of one timestep; nothing
+// (kind Vertex) for a place inside a longer edge.
+std::optional<Constraint> positiveFor(AgentId agent, const Place& place, bool motion, Timestep t,
+                                      const Roadmap& roadmap) {
+  if (place.atVertex()) {
+    return Constraint{agent, ConstraintKind::Positive, place.vertex,
+                      motion ? place.vertex : kNoVertex, t};
+  }
+  if (motion && place.step == 0 && roadmap.duration(place.edge) == 1) {
+    return Constraint{agent, ConstraintKind::Positive, roadmap.source(place.edge),
+                      roadmap.target(place.edge), t};
+  }
+  return std::nullopt;
+}
 
 }  // namespace
 
@@ -138,6 +178,30 @@ SolveResult CbsSolver::solve(const SolveInput& input) {
     auto [it, added] = resting.try_emplace({c.agent, c.other});
     if (added) restingReservations(input.conflicts, c.agent, c.other, c.from, 0, it->second);
     addReservations(it->second, t, c.t);
+  };
+  // Disjoint splitting: what a positive constraint of agent c.agent asks of agent a.
+  std::vector<Reservation> implied;
+  auto impliedBy = [&](const Constraint& c, AgentId a, std::vector<Reservation>& out) {
+    const Roadmap& r = inst.roadmap(c.agent);
+    if (c.to == kNoVertex) {
+      momentReservations(input.conflicts, a, c.agent, vertexPlace(c.from), c.t, nullptr, out);
+      return;
+    }
+    const Place motion =
+        c.to == c.from ? vertexPlace(c.from) : Place{c.from, r.findEdge(c.from, c.to), 0};
+    momentReservations(input.conflicts, a, c.agent, vertexPlace(c.from), c.t, &motion, out);
+    momentReservations(input.conflicts, a, c.agent, vertexPlace(c.to), c.t + 1, nullptr, out);
+  };
+  // A constraint of node on agent a's table: its own, or what another agent's positive
+  // constraint asks of it.
+  auto addFor = [&](AgentId a, const Constraint& c, ConstraintTable& t) {
+    if (c.agent == a) {
+      addConstraint(c, t);
+    } else if (c.kind == ConstraintKind::Positive) {
+      implied.clear();
+      impliedBy(c, a, implied);
+      addReservations(implied, t);
+    }
   };
 
   // Root: every agent on its own shortest path, ties broken away from the agents before it.
@@ -185,7 +249,7 @@ SolveResult CbsSolver::solve(const SolveInput& input) {
   // Agent a's constraints at node i: those of the nodes on the way to the root.
   auto addConstraints = [&](AgentId a, std::uint32_t i, ConstraintTable& t) {
     for (; i != 0; i = nodes[i].parent) {
-      if (nodes[i].constraint.agent == a) addConstraint(nodes[i].constraint, t);
+      addFor(a, nodes[i].constraint, t);
     }
   };
   // The paths of node i: for each agent, the latest path given to it on the way to the root
@@ -358,7 +422,7 @@ SolveResult CbsSolver::solve(const SolveInput& input) {
               [&](AgentId a, ConstraintTable& t) {
                 for (std::uint32_t i = id; i != 0; i = nodes[i].parent) {
                   const Constraint& c = nodes[i].constraint;
-                  if (c.agent == a && c.kind != ConstraintKind::Length) addConstraint(c, t);
+                  if (c.kind != ConstraintKind::Length) addFor(a, c, t);
                 }
               },
               input.termination);
@@ -366,10 +430,83 @@ SolveResult CbsSolver::solve(const SolveInput& input) {
         if (ranges) {
           branches[0] = (*ranges)[0];
           branches[1] = (*ranges)[1];
+          target_split = true;
+        }
+      }
+      if (params_.disjoint_splitting && !target_split) {
+        // Disjoint splitting: one agent at its place then, or not. The other agents keep off
+        // every place conflicting with it in the first branch, so the branches share no solution.
+        for (int i = 0; i < 2; ++i) {
+          const AgentId x = i == 0 ? conflict->a : conflict->b;
+          const Place& place = i == 0 ? conflict->place_a : conflict->place_b;
+          if (auto positive = positiveFor(x, place, motion, conflict->t, inst.roadmap(x))) {
+            branches[0] = *positive;
+            branches[1] = constraintFor(x, place, motion, conflict->t, inst.roadmap(x));
+            break;
+          }
         }
       }
       for (const Constraint& c : branches) {
         const AgentId a = c.agent;
+        if (c.kind == ConstraintKind::Positive) {
+          // The agent keeps its path; every other agent whose path conflicts with it there is
+          // replanned. No bypass from this child.
+          Child child{c, path_of[a], nodes[id].cost, {}, {}};
+          bool feasible = true;
+          std::vector<Path> replanned;
+          for (AgentId o = 0; o < n && feasible; ++o) {
+            if (o == a) continue;
+            implied.clear();
+            impliedBy(c, o, implied);
+            if (!violates(inst.roadmap(o), solution[o], implied)) continue;
+            table.reset(inst.agents[o].goal);
+            addReservations(implied, table);
+            addConstraints(o, id, table);
+            if (use_view) view.suspend(o);
+            LowLevelResult r = session.plan(o, table, use_view ? view.avoidance(o) : nullptr);
+            if (use_view) view.resume(o);
+            if (r.status == LowLevelStatus::Stopped) {
+              return session.finish(statusFor(input.termination.check()));
+            }
+            if (r.status == LowLevelStatus::ExpansionLimit) cut = true;
+            feasible = r.status == LowLevelStatus::Found;
+            if (!feasible) break;
+            child.cost += arrivalTime(r.path) - arrivalTime(solution[o]);
+            pool.push_back(std::move(r.path));
+            child.adopted.emplace_back(o, std::uint32_t(pool.size() - 1));
+          }
+          if (!feasible) continue;  // this branch has no solution
+          // The child's conflicts: the parent's without the replanned agents' pairs, plus theirs
+          // (each pair once), with every replanned path in place.
+          session.timeConflicts([&] {
+            auto moved = [&](AgentId x) {
+              for (const auto& [o, path] : child.adopted) {
+                if (o == x) return true;
+              }
+              return false;
+            };
+            for (const Conflict& k : node_conflicts) {
+              if (!moved(k.a) && !moved(k.b)) child.conflicts.push_back(k);
+            }
+            for (const auto& [o, path] : child.adopted) std::swap(solution[o], pool[path]);
+            for (std::size_t j = 0; j < child.adopted.size(); ++j) {
+              const AgentId o = child.adopted[j].first;
+              found.clear();
+              input.conflicts.conflictsWith(solution, o, solution[o], found);
+              for (const Conflict& k : found) {
+                const AgentId other = k.a == o ? k.b : k.a;
+                bool earlier_moved = false;
+                for (std::size_t q = 0; q < j; ++q)
+                  earlier_moved |= child.adopted[q].first == other;
+                if (!earlier_moved) child.conflicts.push_back(k);
+              }
+            }
+            for (const auto& [o, path] : child.adopted) std::swap(solution[o], pool[path]);
+            return 0;
+          });
+          children.push_back(std::move(child));
+          continue;
+        }
         table.reset(inst.agents[a].goal);
         addConstraint(c, table);
         addConstraints(a, id, table);
@@ -404,7 +541,7 @@ SolveResult CbsSolver::solve(const SolveInput& input) {
           bypassed = true;
           break;
         }
-        children.push_back(Child{c, path, cost, std::move(child_conflicts)});
+        children.push_back(Child{c, path, cost, std::move(child_conflicts), {}});
       }
       if (!bypassed) break;
       if (node_conflicts.empty()) return session.finish(SolveStatus::Solved, std::move(solution));
@@ -413,8 +550,8 @@ SolveResult CbsSolver::solve(const SolveInput& input) {
     for (Child& child : children) {
       const auto count = std::uint32_t(child.conflicts.size());
       const long long f = std::max(child.cost, nodes[id].f);
-      nodes.push_back(
-          Node{id, child.constraint, child.path, child.cost, f, std::move(child.conflicts), {}});
+      nodes.push_back(Node{id, child.constraint, child.path, child.cost, f,
+                           std::move(child.conflicts), std::move(child.adopted)});
       open.push({f, params_.conflict_ties ? count : 0, std::uint32_t(nodes.size() - 1)});
       ++stats.hl_generated;
     }

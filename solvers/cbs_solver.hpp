@@ -169,6 +169,7 @@ class CbsSolver : public Solver {
     CbsHeuristic heuristic = CbsHeuristic::None;  ///< "heuristic": none, cg, dg or wdg
     bool target_reasoning = false;                ///< "target_reasoning": length constraints
     bool corridor_reasoning = false;              ///< "corridor_reasoning": range constraints
+    bool disjoint_splitting = false;              ///< "disjoint_splitting": positive constraints
     /// "wdg_nodes": high-level nodes of each pair's two-agent CBS (heuristic=wdg only; >= 1).
     std::uint64_t wdg_nodes = detail::CbsReasoner::kDefaultPairNodeBudget;
 

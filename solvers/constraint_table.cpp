@@ -13,6 +13,24 @@ void ConstraintTable::reset(VertexId goal) {
   goal_blocked_ = false;
   permanent_.clear();
   timed_.clear();
+  required_.clear();
+}
+
+void ConstraintTable::requireVertex(VertexId v, Timestep t) {
+  if (t < 0) return;
+  auto it = std::lower_bound(required_.begin(), required_.end(), std::make_pair(t, VertexId(0)));
+  if (it != required_.end() && it->first == t) {
+    if (it->second != v) it->second = kNoVertex;  // two different places at once: none
+  } else {
+    required_.insert(it, {t, v});
+  }
+  last_time_ = std::max(last_time_, t);
+  if (goal_ != kNoVertex && v != goal_) goal_last_ = std::max(goal_last_, t);
+}
+
+bool ConstraintTable::requirementForbids(VertexId v, Timestep t) const noexcept {
+  auto it = std::lower_bound(required_.begin(), required_.end(), std::make_pair(t, VertexId(0)));
+  return it != required_.end() && it->first == t && it->second != v;
 }
 
 void ConstraintTable::insert(std::uint32_t kind, std::uint32_t id, Timestep t, bool permanent) {
@@ -51,6 +69,9 @@ void ConstraintTable::requireArrivalAfter(Timestep t) {
 void ConstraintTable::add(const Constraint& c, const Roadmap& roadmap) {
   if (c.kind == ConstraintKind::Vertex) {
     forbidVertex(c.from, c.t);
+  } else if (c.kind == ConstraintKind::Positive) {
+    requireVertex(c.from, c.t);
+    if (c.to != kNoVertex) requireVertex(c.to, c.t + 1);
   } else if (c.kind == ConstraintKind::Range) {
     for (Timestep t = 0; t <= c.t; ++t) forbidVertex(c.from, t);
   } else if (c.kind == ConstraintKind::Length) {

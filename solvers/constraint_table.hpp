@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <utility>
+#include <vector>
 
 #include "mrmp/constraint.hpp"
 #include "mrmp/ids.hpp"
@@ -48,14 +50,26 @@ class ConstraintTable {
   /// table to SpaceTimeAStar.
   void requireArrivalAfter(Timestep t);
   /// Adds a CBS constraint (of this table's agent) on `roadmap`: a vertex, edge or wait
-  /// constraint, a range constraint (one vertex at every time in [0, t]), or a length
-  /// constraint (requireArrivalAfter). Throws std::invalid_argument for
-  /// an edge constraint on a non-edge and for ConstraintKind::AvoidResting, which needs the
-  /// conflict model (addResting in reservation.hpp).
+  /// constraint, a range constraint (one vertex at every time in [0, t]), a positive
+  /// constraint (requireVertex at t, and at t + 1 for a move), or a length constraint
+  /// (requireArrivalAfter). What a positive constraint asks of the other agents is not added
+  /// here: it needs the conflict model (momentReservations in reservation.hpp). Throws
+  /// std::invalid_argument for an edge constraint on a non-edge and for
+  /// ConstraintKind::AvoidResting, which needs the conflict model (addResting in reservation.hpp).
   void add(const Constraint& c, const Roadmap& roadmap);
 
+  /// Requires being at v at time t (a positive constraint of disjoint splitting): every other
+  /// vertex is forbidden at t (all of them when two requirements at t differ), and the goal (if
+  /// the table has one) is not free before t + 1 unless v is the goal. Raises lastTime() to t.
+  /// Honoured by SpaceTimeAStar and Mdd; Sipp hands such a table to SpaceTimeAStar.
+  void requireVertex(VertexId v, Timestep t);
+  /// Whether the table has requireVertex entries.
+  bool hasRequirements() const noexcept { return !required_.empty(); }
+
   /// Whether being at v at time t is forbidden.
-  bool vertexForbidden(VertexId v, Timestep t) const noexcept { return check(key(kVertex, v), t); }
+  bool vertexForbidden(VertexId v, Timestep t) const noexcept {
+    return check(key(kVertex, v), t) || (!required_.empty() && requirementForbids(v, t));
+  }
   /// Whether starting edge e at time t is forbidden.
   bool edgeForbidden(EdgeId e, Timestep t) const noexcept { return check(key(kEdge, e), t); }
   /// Whether waiting at v over [t, t+1] is forbidden.
@@ -72,10 +86,10 @@ class ConstraintTable {
   }
   /// The earliest arrival the length constraints allow (0 without any).
   Timestep earliestArrival() const noexcept { return earliest_arrival_; }
-  /// Whether the table has no entries (length constraints do not count).
-  bool empty() const noexcept { return timed_.empty() && permanent_.empty(); }
-  /// Number of entries.
-  std::size_t size() const noexcept { return timed_.size() + permanent_.size(); }
+  /// Whether the table has no entries (length constraints do not count; requirements do).
+  bool empty() const noexcept { return timed_.empty() && permanent_.empty() && required_.empty(); }
+  /// Number of entries (requirements included).
+  std::size_t size() const noexcept { return timed_.size() + permanent_.size() + required_.size(); }
 
   /// What an entry restricts.
   enum class EntryKind : std::uint8_t { Vertex, Edge, Wait };
@@ -109,6 +123,7 @@ class ConstraintTable {
     return timed_.contains(timedKey(k, t));
   }
   void insert(std::uint32_t kind, std::uint32_t id, Timestep t, bool permanent);
+  bool requirementForbids(VertexId v, Timestep t) const noexcept;
 
   VertexId goal_;
   Timestep last_time_ = -1;
@@ -117,6 +132,8 @@ class ConstraintTable {
   bool goal_blocked_ = false;
   detail::FlatMap64 permanent_;  // key -> earliest time
   detail::FlatMap64 timed_;      // timed keys
+  // requireVertex entries (time, vertex; kNoVertex: conflicting requirements), sorted by time.
+  std::vector<std::pair<Timestep, VertexId>> required_;
 };
 
 }  // namespace mrmp

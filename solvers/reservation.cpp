@@ -47,6 +47,18 @@ void restingReservations(const ConflictChecker& conflicts, AgentId self, AgentId
   emit(places, true, true, from, out);
 }
 
+void momentReservations(const ConflictChecker& conflicts, AgentId self, AgentId other,
+                        const Place& state, Timestep t, const Place* motion,
+                        std::vector<Reservation>& out) {
+  std::vector<Place> places;
+  conflicts.conflictingStates(other, state, self, places);
+  emit(places, false, false, t, out);
+  if (motion == nullptr) return;
+  places.clear();
+  conflicts.conflictingMotions(other, *motion, self, places);
+  emit(places, true, false, t, out);
+}
+
 void addReservations(const std::vector<Reservation>& reservations, ConstraintTable& table,
                      Timestep shift) {
   for (const Reservation& r : reservations) {

@@ -35,6 +35,13 @@ void reservationsFor(const ConflictChecker& conflicts, AgentId self, AgentId oth
 void restingReservations(const ConflictChecker& conflicts, AgentId self, AgentId other, VertexId at,
                          Timestep from, std::vector<Reservation>& out);
 
+/// What agent `self` must avoid at time t so as not to collide with agent `other` at state
+/// `state` then, and, when `motion` is not null, over [t, t+1] with other performing `*motion`
+/// (timed reservations). Appends to `out`.
+void momentReservations(const ConflictChecker& conflicts, AgentId self, AgentId other,
+                        const Place& state, Timestep t, const Place* motion,
+                        std::vector<Reservation>& out);
+
 /// Adds reservations to a constraint table, each `shift` timesteps later.
 void addReservations(const std::vector<Reservation>& reservations, ConstraintTable& table,
                      Timestep shift = 0);

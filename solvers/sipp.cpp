@@ -174,7 +174,7 @@ LowLevelResult Sipp::search(const Roadmap& roadmap, VertexId start, const Distan
   const Timestep goal_free = table.goalFreeFrom();
   if (!distances.reachable(start) || goal_free == kNever) return result;
   if (table.vertexForbidden(start, 0)) return result;
-  if (table.earliestArrival() > 0) {
+  if (table.earliestArrival() > 0 || table.hasRequirements()) {
     return length_astar_.search(roadmap, start, distances, table, termination, avoid);
   }
   if (avoid && avoid->empty()) avoid = nullptr;

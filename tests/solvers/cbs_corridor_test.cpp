@@ -132,7 +132,7 @@ TEST(CbsCorridor, OptimalWithEveryLowLevelAndResolution) {
 }
 
 // Random narrow maps (a third of the cells blocked, so corridors everywhere) at r = 1 and 2:
-// corridor reasoning, alone and in cbsh, keeps vanilla CBS's optimal cost.
+// corridor reasoning and disjoint splitting, alone and in cbsh, keep vanilla CBS's optimal cost.
 TEST(CbsCorridor, OptimalOnRandomNarrowMaps) {
   std::mt19937_64 rng(21);
   int compared = 0;
@@ -166,7 +166,10 @@ TEST(CbsCorridor, OptimalOnRandomNarrowMaps) {
     for (const auto& [solver, params] : std::vector<std::pair<std::string, ParamList>>{
              {"cbs", {{"corridor_reasoning", "true"}}},
              {"cbs", {{"corridor_reasoning", "true"}, {"low_level", "sipp"}}},
-             {"cbsh", {}}}) {
+             {"cbsh", {}},
+             {"cbs", {{"disjoint_splitting", "true"}}},
+             {"cbs", {{"disjoint_splitting", "true"}, {"low_level", "sipp"}}},
+             {"cbsh", {{"disjoint_splitting", "true"}}}}) {
       const SolveResult res = solveWith(solver, p, 20, params);
       ASSERT_TRUE(res.solved()) << solver;
       expectValid(p, res);

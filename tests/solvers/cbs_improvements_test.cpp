@@ -84,7 +84,11 @@ std::vector<Variant> variants() {
           {"cbs", {{"corridor_reasoning", "true"}}},
           {"cbs", {{"corridor_reasoning", "true"}, {"low_level", "sipp"}}},
           {"cbs", {{"corridor_reasoning", "true"}, {"target_reasoning", "true"}}},
-          {"cbsh", {{"corridor_reasoning", "false"}}}};
+          {"cbsh", {{"corridor_reasoning", "false"}}},
+          {"cbs", {{"disjoint_splitting", "true"}}},
+          {"cbs", {{"disjoint_splitting", "true"}, {"prioritize_conflicts", "true"}}},
+          {"cbs", {{"disjoint_splitting", "true"}, {"target_reasoning", "true"}}},
+          {"cbsh", {{"disjoint_splitting", "true"}}}};
 }
 
 std::string describe(const Variant& v) {
