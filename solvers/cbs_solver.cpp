@@ -54,6 +54,7 @@ CbsSolver::Params CbsSolver::Params::cbsh() {
   p.heuristic = CbsHeuristic::Wdg;
   p.target_reasoning = true;
   p.corridor_reasoning = true;
+  p.disjoint_splitting = true;
   return p;
 }
 

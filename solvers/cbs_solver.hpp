@@ -90,14 +90,27 @@
 ///   time. On den312d, maze-32-32-2 and random-32-32-10 the node counts changed by -15 % to +14 %
 ///   on the instances at the frontier tried (den312d 56 agents, maze 28, random 72 - 92).
 ///
-/// Not implemented: disjoint splitting (Li et al. 2019: with conflicts between different places,
-/// the positive constraint "a must be at place_a" does not imply that b must avoid place_b, so
-/// each branch must carry the other agent's whole set of conflicting places - not done), and
-/// rectangle symmetry reasoning, which relies on Manhattan-optimal paths on a 4-connected unit
-/// grid with vertex and swap conflicts, not on our roadmaps and footprint conflicts.
+/// - "disjoint_splitting" (Li, Harabor, Stuckey, Felner, Ma, Koenig, "Disjoint Splitting for
+///   Multi-Agent Path Finding with Conflict-Based Search", ICAPS 2019), under our conflict
+///   model: a conflict that neither target nor corridor reasoning splits, whose place for agent
+///   a (else for b) is a vertex at t, a wait over [t, t+1] or an edge of one timestep entered at
+///   t, splits into "a is at that place then" (a positive constraint, ConstraintKind::Positive:
+///   ConstraintTable::requireVertex at t, and at t + 1 for a motion) and a's ordinary negative
+///   constraint. The positive branch keeps a's path; every other agent must keep off each state
+///   and motion the conflict checker says conflicts with a there (momentReservations in
+///   solvers/reservation.hpp, so at r >= 2 the whole footprint neighbourhood, not only b's
+///   place), and those whose paths do not are replanned (the child's cost adds their rises; it
+///   never bypasses). The branches share no solution and cover all of the node's. Sipp hands
+///   tables with positive constraints to space-time A*. The heuristics stay admissible: MDDs,
+///   pair dependencies and WDG weights are computed from an agent's constraints at its own
+///   constraint node (a subset of its constraints at the node) at its current cost.
+///
+/// Not implemented: rectangle symmetry reasoning, which relies on Manhattan-optimal paths on a
+/// 4-connected unit grid with vertex and swap conflicts, not on our roadmaps and footprint
+/// conflicts.
 ///
 /// Registry name "cbsh": this class with prioritize_conflicts, bypass, heuristic=wdg,
-/// target_reasoning and corridor_reasoning. With
+/// target_reasoning, corridor_reasoning and disjoint_splitting. With
 /// dg instead of wdg it was the best combination measured first (random-32-32-10, room-32-32-4,
 /// maze-32-32-2 at r = 1 and 2, scenarios 1-2, 10 to 30 agents, 20 s each, one run on a loaded
 /// machine): it solved 27 of 28 instances (vanilla 23, prioritisation or bypass alone 23-25, cg
@@ -180,7 +193,7 @@ class CbsSolver : public Solver {
     static Params fromList(const ParamList& list, const Params& defaults,
                            const std::string& solver);
     /// The defaults of "cbsh": prioritize_conflicts, bypass, heuristic=wdg, target_reasoning,
-    /// corridor_reasoning.
+    /// corridor_reasoning, disjoint_splitting.
     static Params cbsh();
     /// The parameters as key/value pairs; the improvements are listed only when on.
     ParamList toList() const;

@@ -169,7 +169,7 @@ TEST(CbsCorridor, OptimalOnRandomNarrowMaps) {
              {"cbsh", {}},
              {"cbs", {{"disjoint_splitting", "true"}}},
              {"cbs", {{"disjoint_splitting", "true"}, {"low_level", "sipp"}}},
-             {"cbsh", {{"disjoint_splitting", "true"}}}}) {
+             {"cbsh", {{"disjoint_splitting", "false"}}}}) {
       const SolveResult res = solveWith(solver, p, 20, params);
       ASSERT_TRUE(res.solved()) << solver;
       expectValid(p, res);

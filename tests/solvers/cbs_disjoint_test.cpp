@@ -118,7 +118,9 @@ TEST(CbsDisjoint, ParameterIsParsedAndRecorded) {
     return std::any_of(l.begin(), l.end(), [&](const auto& kv) { return kv.first == k; });
   };
   EXPECT_FALSE(has(makeSolver("cbs")->params(), "disjoint_splitting"));
-  EXPECT_FALSE(has(makeSolver("cbsh")->params(), "disjoint_splitting"));
+  EXPECT_TRUE(has(makeSolver("cbsh")->params(), "disjoint_splitting"));
+  EXPECT_FALSE(
+      has(makeSolver("cbsh", {{"disjoint_splitting", "false"}})->params(), "disjoint_splitting"));
   const ParamList on = makeSolver("cbs", {{"disjoint_splitting", "true"}})->params();
   EXPECT_NE(std::find(on.begin(), on.end(),
                       std::make_pair(std::string("disjoint_splitting"), std::string("true"))),

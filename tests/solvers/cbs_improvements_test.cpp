@@ -88,7 +88,7 @@ std::vector<Variant> variants() {
           {"cbs", {{"disjoint_splitting", "true"}}},
           {"cbs", {{"disjoint_splitting", "true"}, {"prioritize_conflicts", "true"}}},
           {"cbs", {{"disjoint_splitting", "true"}, {"target_reasoning", "true"}}},
-          {"cbsh", {{"disjoint_splitting", "true"}}}};
+          {"cbsh", {{"disjoint_splitting", "false"}}}};
 }
 
 std::string describe(const Variant& v) {
@@ -282,6 +282,7 @@ TEST(CbsImprovements, ParametersAreParsedAndRecorded) {
   EXPECT_TRUE(has(params, "heuristic", "wdg"));
   EXPECT_TRUE(has(params, "target_reasoning", "true"));
   EXPECT_TRUE(has(params, "corridor_reasoning", "true"));
+  EXPECT_TRUE(has(params, "disjoint_splitting", "true"));
   EXPECT_TRUE(has(params, "wdg_nodes", "4"));
   EXPECT_TRUE(has(makeSolver("cbsh", {{"wdg_nodes", "16"}})->params(), "wdg_nodes", "16"));
   // Listed only with wdg, the only heuristic that uses it.
