@@ -104,6 +104,14 @@
 ///   tables with positive constraints to space-time A*. The heuristics stay admissible: MDDs,
 ///   pair dependencies and WDG weights are computed from an agent's constraints at its own
 ///   constraint node (a subset of its constraints at the node) at its current cost.
+///   Measured in cbsh (peer_table, r = 1, scenarios 1-3 of the five maps of issue 13, 30 s of
+///   CPU, one run each, load average 2-3 on 2 cores): the same medians as without it, one
+///   scenario better on room-32-32-4 (32 instead of 28 agents) and on den312d (44 instead of
+///   40), one worse on maze-32-32-2 (24 instead of 28); on the 199 instances both solved, 0.41 of
+///   the nodes in 0.63 of the CPU time (empty-32-32 0.12, random-32-32-10 0.58, den312d 0.69 of
+///   the CPU time, but room 1.51 and maze 1.90). The positive constraint goes to the conflict's
+///   first agent; giving it to the second instead was worse on random-32-32-10 and den312d
+///   (e.g. 16,061 nodes instead of 1,789 on random scenario 2 with 76 agents).
 ///
 /// Not implemented: rectangle symmetry reasoning, which relies on Manhattan-optimal paths on a
 /// 4-connected unit grid with vertex and swap conflicts, not on our roadmaps and footprint
