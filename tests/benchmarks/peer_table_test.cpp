@@ -3,8 +3,6 @@
 // the CSV rows, and bad options as one-line errors with exit code 2.
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -13,17 +11,17 @@
 #include <iterator>
 #include <string>
 
+#include "program_test.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-class PeerTableTest : public ::testing::Test {
+class PeerTableTest : public mrmp::testing::ProgramTest {
  protected:
+  PeerTableTest() : ProgramTest("peer_table") {}
   void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("mrmp_peer_table_" + std::to_string(::getpid()) + "_" + info->name());
-    fs::remove_all(dir_);
+    ProgramTest::SetUp();
     fs::create_directories(dir_ / "maps");
     fs::create_directories(dir_ / "scen-random");
     // 8 x 4: columns 0-5 open, column 6 a wall, column 7 a pocket no agent can reach.
@@ -41,8 +39,6 @@ class PeerTableTest : public ::testing::Test {
     for (int x = 1; x < 4; ++x) s2 += entry("tiny", 8, 4, x, 1, x, 3);
     write("scen-random/tiny-random-2.scen", s2);
   }
-  void TearDown() override { fs::remove_all(dir_); }
-
   static std::string entry(const std::string& map, int w, int h, int sx, int sy, int gx, int gy) {
     return "0\t" + map + ".map\t" + std::to_string(w) + "\t" + std::to_string(h) + "\t" +
            std::to_string(sx) + "\t" + std::to_string(sy) + "\t" + std::to_string(gx) + "\t" +
@@ -60,30 +56,8 @@ class PeerTableTest : public ::testing::Test {
 
   /// Runs `peer_table --movingai <dir> <args>`; returns the exit code.
   int run(const std::string& args) {
-    const std::string command = std::string("'") + MRMP_PEER_TABLE + "' --movingai '" +
-                                dir_.string() + "' " + args + " >'" + path("stdout") + "' 2>'" +
-                                path("stderr") + "'";
-    const int status = std::system(command.c_str());
-    if (status == -1 || !WIFEXITED(status)) return -1;
-    return WEXITSTATUS(status);
+    return runProgram(MRMP_PEER_TABLE, "--movingai '" + dir_.string() + "' " + args);
   }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  static std::string slurp(const std::string& file) {
-    std::ifstream in(file, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  }
-  std::string out() const { return slurp(path("stdout")); }
-  std::string err() const { return slurp(path("stderr")); }
-  // Whether the last run's stderr is exactly one line holding `text`.
-  ::testing::AssertionResult oneLineError(const std::string& text) const {
-    const std::string e = err();
-    if (e.find(text) == std::string::npos || e.find('\n') != e.size() - 1) {
-      return ::testing::AssertionFailure() << "stderr: " << e;
-    }
-    return ::testing::AssertionSuccess();
-  }
-
-  fs::path dir_;
 };
 
 TEST_F(PeerTableTest, PrintsTheMedianOfTheLargestKSolvedPerSolverAndMap) {

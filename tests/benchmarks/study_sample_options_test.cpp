@@ -2,54 +2,22 @@
 // exit code 2, before any study data is read (so the test needs none).
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <string>
+
+#include "program_test.hpp"
 
 namespace {
 
-namespace fs = std::filesystem;
-
-class StudySampleOptionsTest : public ::testing::Test {
+class StudySampleOptionsTest : public mrmp::testing::ProgramTest {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("mrmp_study_sample_" + std::to_string(::getpid()) + "_" + info->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
+  StudySampleOptionsTest() : ProgramTest("study_sample") {}
   /// Runs `study_sample <args>` with folders that do not exist; returns the exit code.
   int run(const std::string& args) {
-    const std::string command = std::string("'") + MRMP_STUDY_SAMPLE + "' --reference '" +
-                                (dir_ / "none").string() + "' --movingai '" +
-                                (dir_ / "none").string() + "' " + args + " >'" + path("stdout") +
-                                "' 2>'" + path("stderr") + "'";
-    const int status = std::system(command.c_str());
-    if (status == -1 || !WIFEXITED(status)) return -1;
-    return WEXITSTATUS(status);
+    const std::string none = (dir_ / "none").string();
+    return runProgram(MRMP_STUDY_SAMPLE,
+                      "--reference '" + none + "' --movingai '" + none + "' " + args);
   }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  std::string err() const {
-    std::ifstream in(path("stderr"), std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  }
-  // Whether the last run's stderr is exactly one line holding `text`.
-  ::testing::AssertionResult oneLineError(const std::string& text) const {
-    const std::string e = err();
-    if (e.find(text) == std::string::npos || e.find('\n') != e.size() - 1) {
-      return ::testing::AssertionFailure() << "stderr: " << e;
-    }
-    return ::testing::AssertionSuccess();
-  }
-
-  fs::path dir_;
 };
 
 TEST_F(StudySampleOptionsTest, BadNumbersAreOneLineErrors) {
