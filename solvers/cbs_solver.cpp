@@ -346,6 +346,16 @@ SolveResult CbsSolver::solve(const SolveInput& input) {
     return &conflicts[best];
   };
 
+  // Plans agent o against `table` (filled by the caller), ties broken away from the node's other
+  // paths; notes a search cut by the expansion limit.
+  auto replan = [&](AgentId o) {
+    if (use_view) view.suspend(o);
+    LowLevelResult r = session.plan(o, table, use_view ? view.avoidance(o) : nullptr);
+    if (use_view) view.resume(o);
+    if (r.status == LowLevelStatus::ExpansionLimit) cut = true;
+    return r;
+  };
+
   std::vector<Child> children;
   while (!open.empty()) {
     if (const StopReason why = input.termination.check(stats.hl_expanded);
@@ -454,7 +464,6 @@ SolveResult CbsSolver::solve(const SolveInput& input) {
           // replanned. No bypass from this child.
           Child child{c, path_of[a], nodes[id].cost, {}, {}};
           bool feasible = true;
-          std::vector<Path> replanned;
           for (AgentId o = 0; o < n && feasible; ++o) {
             if (o == a) continue;
             implied.clear();
@@ -463,13 +472,10 @@ SolveResult CbsSolver::solve(const SolveInput& input) {
             table.reset(inst.agents[o].goal);
             addReservations(implied, table);
             addConstraints(o, id, table);
-            if (use_view) view.suspend(o);
-            LowLevelResult r = session.plan(o, table, use_view ? view.avoidance(o) : nullptr);
-            if (use_view) view.resume(o);
+            LowLevelResult r = replan(o);
             if (r.status == LowLevelStatus::Stopped) {
               return session.finish(statusFor(input.termination.check()));
             }
-            if (r.status == LowLevelStatus::ExpansionLimit) cut = true;
             feasible = r.status == LowLevelStatus::Found;
             if (!feasible) break;
             child.cost += arrivalTime(r.path) - arrivalTime(solution[o]);
@@ -511,13 +517,10 @@ SolveResult CbsSolver::solve(const SolveInput& input) {
         table.reset(inst.agents[a].goal);
         addConstraint(c, table);
         addConstraints(a, id, table);
-        if (use_view) view.suspend(a);
-        LowLevelResult r = session.plan(a, table, use_view ? view.avoidance(a) : nullptr);
-        if (use_view) view.resume(a);
+        LowLevelResult r = replan(a);
         if (r.status == LowLevelStatus::Stopped) {
           return session.finish(statusFor(input.termination.check()));
         }
-        if (r.status == LowLevelStatus::ExpansionLimit) cut = true;
         if (r.status != LowLevelStatus::Found) continue;  // this branch has no solution
         const long long cost = nodes[id].cost - arrivalTime(pool[path_of[a]]) + arrivalTime(r.path);
         // The child's conflicts: the parent's without agent a's pairs, plus a's new ones.

@@ -141,22 +141,11 @@ TEST(CbsCorridor, OptimalOnRandomNarrowMaps) {
     const int w = r == 1 ? 7 : 5, h = r == 1 ? 5 : 3, agents = r == 1 ? 4 : 2;
     GridMap map(w, h);
     for (int k = 0; k < w * h / 3; ++k) map.setBlocked(int(rng() % w), int(rng() % h));
-    std::vector<std::pair<int, int>> free_cells;
-    for (int y = 0; y < h; ++y) {
-      for (int x = 0; x < w; ++x) {
-        if (map.passable(x, y)) free_cells.emplace_back(x, y);
-      }
-    }
-    if (int(free_cells.size()) < 2 * agents) continue;
-    std::shuffle(free_cells.begin(), free_cells.end(), rng);
-    std::vector<Cells> cells;
-    for (int a = 0; a < agents; ++a) {
-      const auto s = free_cells[a], g = free_cells[agents + a];
-      cells.push_back({s.first, s.second, g.first, g.second});
-    }
+    const auto cells = testing::randomStartsAndGoals(map, agents, rng);
+    if (!cells) continue;
     Problem p;
     try {
-      p = gridProblem(map, r, cells);
+      p = gridProblem(map, r, *cells);
     } catch (const InputError&) {
       continue;  // an unreachable goal: not a test instance
     }

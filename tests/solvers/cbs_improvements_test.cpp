@@ -107,22 +107,11 @@ int compareOnRandomInstances(std::uint64_t seed, int trials, int w, int h, int o
   for (int trial = 0; trial < trials; ++trial) {
     GridMap map(w, h);
     for (int k = 0; k < obstacles; ++k) map.setBlocked(int(rng() % w), int(rng() % h));
-    std::vector<std::pair<int, int>> free_cells;
-    for (int y = 0; y < h; ++y) {
-      for (int x = 0; x < w; ++x) {
-        if (map.passable(x, y)) free_cells.emplace_back(x, y);
-      }
-    }
-    if (int(free_cells.size()) < 2 * agents) continue;
-    std::shuffle(free_cells.begin(), free_cells.end(), rng);
-    std::vector<Cells> cells;
-    for (int a = 0; a < agents; ++a) {
-      cells.push_back({free_cells[a].first, free_cells[a].second, free_cells[agents + a].first,
-                       free_cells[agents + a].second});
-    }
+    const auto cells = testing::randomStartsAndGoals(map, agents, rng);
+    if (!cells) continue;
     Problem p;
     try {
-      p = make(map, cells, trial);
+      p = make(map, *cells, trial);
     } catch (const InputError&) {
       continue;  // an unreachable goal or a start off the roadmap: not a test instance
     }

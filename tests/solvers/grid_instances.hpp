@@ -3,6 +3,7 @@
 // problems on them.
 
 #include <algorithm>
+#include <optional>
 #include <random>
 #include <string>
 #include <utility>
@@ -48,6 +49,27 @@ inline Problem gridProblem(const GridMap& map, int r, const std::vector<Cells>& 
     scen.entries.push_back(e);
   }
   return buildGridProblem(setting, scen, int(agents.size()));
+}
+
+/// Random start and goal cells for `agents` agents on `map`, all 2 * agents of them distinct free
+/// cells (a shuffle of the free cells drawn from `rng`); nothing, without drawing, when the map
+/// has fewer free cells.
+inline std::optional<std::vector<Cells>> randomStartsAndGoals(const GridMap& map, int agents,
+                                                              std::mt19937_64& rng) {
+  std::vector<std::pair<int, int>> free_cells;
+  for (int y = 0; y < map.height(); ++y) {
+    for (int x = 0; x < map.width(); ++x) {
+      if (map.passable(x, y)) free_cells.emplace_back(x, y);
+    }
+  }
+  if (int(free_cells.size()) < 2 * agents) return std::nullopt;
+  std::shuffle(free_cells.begin(), free_cells.end(), rng);
+  std::vector<Cells> cells;
+  for (int a = 0; a < agents; ++a) {
+    const auto s = free_cells[a], g = free_cells[agents + a];
+    cells.push_back({s.first, s.second, g.first, g.second});
+  }
+  return cells;
 }
 
 /// Calls f(problem, trial) for random tiny instances: 36 trials from `seed`, every third at r = 2
