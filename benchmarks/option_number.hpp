@@ -1,10 +1,12 @@
 #pragma once
 // A number given to a benchmark program's option, checked.
 
+#include <optional>
 #include <sstream>
 #include <string>
 
 #include "mrmp/error.hpp"
+#include "mrmp/number_text.hpp"
 
 namespace mrmp::bench {
 
@@ -12,15 +14,9 @@ namespace mrmp::bench {
 /// `option` for anything else (text after the number, NaN, infinities, out of range).
 inline double optionNumber(const std::string& option, const std::string& text, double lo, double hi,
                            bool whole) {
-  std::size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size() || !(v >= lo && v <= hi) ||
-      (whole && v != double(static_cast<long long>(v)))) {
+  const std::optional<double> number = wholeNumber(text);
+  const double v = number.value_or(0);
+  if (!number || !(v >= lo && v <= hi) || (whole && v != double(static_cast<long long>(v)))) {
     std::ostringstream s;
     s << option << ": expected " << (whole ? "a whole number" : "a number") << " in [" << lo << ", "
       << hi << "] (got '" << text << "')";

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -16,6 +17,7 @@
 #include "mrmp/envs/movingai.hpp"
 #include "mrmp/envs/problem_generator.hpp"
 #include "mrmp/error.hpp"
+#include "mrmp/number_text.hpp"
 
 namespace mrmp::cli {
 namespace {
@@ -59,15 +61,9 @@ WorkspaceBounds parseBounds(const std::string& text) {
   const std::vector<std::string> items = splitList(text);
   std::vector<double> v;
   for (const std::string& item : items) {
-    std::size_t used = 0;
-    double x = 0;
-    try {
-      x = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != item.size() || !std::isfinite(x)) break;
-    v.push_back(x);
+    const std::optional<double> x = wholeNumber(item);
+    if (!x || !std::isfinite(*x)) break;
+    v.push_back(*x);
   }
   if (items.size() != 4 || v.size() != 4) {
     throw InputError("--bounds: expected min_x,min_y,max_x,max_y (4 numbers), got '" + text + "'");

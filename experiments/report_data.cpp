@@ -4,6 +4,7 @@
 #include <cctype>
 #include <charconv>
 #include <map>
+#include <optional>
 #include <set>
 #include <tuple>
 
@@ -12,6 +13,7 @@
 #include "mrmp/experiments/map_topology.hpp"
 #include "mrmp/experiments/result_row.hpp"
 #include "mrmp/experiments/sweep_config.hpp"
+#include "mrmp/number_text.hpp"
 
 namespace mrmp {
 namespace {
@@ -30,12 +32,7 @@ int toInt(const CsvTable& t, std::size_t row, std::size_t col) {
 
 double toDouble(const CsvTable& t, std::size_t row, std::size_t col) {
   const std::string& s = t.rows[row][col];
-  try {
-    std::size_t used = 0;
-    const double v = std::stod(s, &used);
-    if (used == s.size()) return v;
-  } catch (const std::logic_error&) {
-  }
+  if (const std::optional<double> v = wholeNumber(s)) return *v;
   throw ParseError(t.file, t.lines[row],
                    "column " + t.header[col] + ": expected a number, got '" + s + "'");
 }

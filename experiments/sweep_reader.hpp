@@ -16,6 +16,7 @@
 
 #include "mrmp/error.hpp"
 #include "mrmp/experiments/sweep_config.hpp"
+#include "mrmp/number_text.hpp"
 
 namespace mrmp::detail {
 
@@ -67,17 +68,9 @@ class SweepReader {
 
   double number(const YAML::Node& node, const std::string& key) const {
     const std::string s = text(node, key);
-    double v = 0.0;
-    std::size_t used = 0;
-    try {
-      v = std::stod(s, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != s.size() || !std::isfinite(v)) {
-      fail(node, key, "expected a number, got '" + s + "'");
-    }
-    return v;
+    const std::optional<double> v = wholeNumber(s);
+    if (!v || !std::isfinite(*v)) fail(node, key, "expected a number, got '" + s + "'");
+    return *v;
   }
 
   std::vector<YAML::Node> list(const YAML::Node& node, const std::string& key) const {
