@@ -27,6 +27,22 @@ mrmp::GridMap randomMap(int size, double pct) {
   return mrmp::generateMap(p);
 }
 
+// The low-level benchmarks' queries: the first `agents` agents of a scenario generated with
+// `seed` on `map` at resolution r, and each agent's distances to its goal.
+struct LowLevelQueries {
+  mrmp::Problem problem;
+  std::vector<mrmp::DistanceTable> h;
+};
+LowLevelQueries lowLevelQueries(const mrmp::GridMap& map, int r, int agents, std::uint64_t seed) {
+  mrmp::GridSettings settings;
+  settings.resolution = r;
+  auto setting = mrmp::buildGridSetting(map, settings);
+  const auto scen = mrmp::generateScenario(map, "m.map", agents, seed);
+  LowLevelQueries q{mrmp::buildGridProblem(setting, scen, agents), {}};
+  for (const auto& a : q.problem.instance.agents) q.h.emplace_back(*a.roadmap, a.goal);
+  return q;
+}
+
 void BM_HybridGridRoadmap(benchmark::State& state) {
   const mrmp::GridMap map = randomMap(256, 20);
   mrmp::HybridGridParams params;
@@ -42,14 +58,9 @@ void BM_HybridGridRoadmap(benchmark::State& state) {
 BENCHMARK(BM_HybridGridRoadmap)->Arg(1)->Arg(2)->Arg(4)->Unit(benchmark::kMillisecond);
 
 void BM_SpaceTimeAStar(benchmark::State& state) {
-  const mrmp::GridMap map = randomMap(64, 20);
-  mrmp::GridSettings settings;
-  settings.resolution = int(state.range(0));
-  auto setting = mrmp::buildGridSetting(map, settings);
-  const auto scen = mrmp::generateScenario(map, "m.map", 32, 1);
-  const mrmp::Problem p = mrmp::buildGridProblem(setting, scen, 32);
-  std::vector<mrmp::DistanceTable> h;
-  for (const auto& a : p.instance.agents) h.emplace_back(*a.roadmap, a.goal);
+  const LowLevelQueries q = lowLevelQueries(randomMap(64, 20), int(state.range(0)), 32, 1);
+  const mrmp::Problem& p = q.problem;
+  const std::vector<mrmp::DistanceTable>& h = q.h;
   mrmp::SpaceTimeAStar astar;
   mrmp::ConstraintTable table;
   const mrmp::Termination term;
@@ -69,14 +80,9 @@ BENCHMARK(BM_SpaceTimeAStar)->Arg(1)->Arg(4)->Unit(benchmark::kMicrosecond);
 // agent leaving late), so every state that can still make it in time ties on f; with range(2),
 // ties go to fewer conflicts with the other agents' unconstrained paths (an avoidance table).
 void BM_LowLevelWaiting(benchmark::State& state) {
-  const mrmp::GridMap map = randomMap(64, 20);
-  mrmp::GridSettings settings;
-  settings.resolution = int(state.range(1));
-  auto setting = mrmp::buildGridSetting(map, settings);
-  const auto scen = mrmp::generateScenario(map, "m.map", 16, 3);
-  const mrmp::Problem p = mrmp::buildGridProblem(setting, scen, 16);
-  std::vector<mrmp::DistanceTable> h;
-  for (const auto& a : p.instance.agents) h.emplace_back(*a.roadmap, a.goal);
+  const LowLevelQueries q = lowLevelQueries(randomMap(64, 20), int(state.range(1)), 16, 3);
+  const mrmp::Problem& p = q.problem;
+  const std::vector<mrmp::DistanceTable>& h = q.h;
   mrmp::LowLevelParams params;
   params.kind = state.range(0) ? mrmp::LowLevelKind::Sipp : mrmp::LowLevelKind::AStar;
   mrmp::SpaceTimeAStar astar(params);
@@ -168,14 +174,9 @@ BENCHMARK(BM_LowLevelWaiting)
 // have no path, and every state that could still make them is expanded first (the shape of a
 // CBS node's search after a conflict at the goal, or of CBSw/P's under a reserved path).
 void BM_LowLevelGoalPassedLate(benchmark::State& state) {
-  const mrmp::GridMap map = randomMap(32, 10);
-  mrmp::GridSettings settings;
-  settings.resolution = int(state.range(1));
-  auto setting = mrmp::buildGridSetting(map, settings);
-  const auto scen = mrmp::generateScenario(map, "m.map", 16, 5);
-  const mrmp::Problem p = mrmp::buildGridProblem(setting, scen, 16);
-  std::vector<mrmp::DistanceTable> h;
-  for (const auto& a : p.instance.agents) h.emplace_back(*a.roadmap, a.goal);
+  const LowLevelQueries q = lowLevelQueries(randomMap(32, 10), int(state.range(1)), 16, 5);
+  const mrmp::Problem& p = q.problem;
+  const std::vector<mrmp::DistanceTable>& h = q.h;
   mrmp::LowLevelParams params;
   params.kind = state.range(0) ? mrmp::LowLevelKind::Sipp : mrmp::LowLevelKind::AStar;
   mrmp::SpaceTimeAStar astar(params);
