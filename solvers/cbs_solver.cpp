@@ -248,10 +248,17 @@ SolveResult CbsSolver::solve(const SolveInput& input) {
   bool cut = false;
 
   // Agent a's constraints at node i: those of the nodes on the way to the root.
-  auto addConstraints = [&](AgentId a, std::uint32_t i, ConstraintTable& t) {
+  // (Without length constraints when not `lengths`: corridor reasoning's travel times concern
+  // other vertices than the agent's goal.)
+  auto addConstraintsOf = [&](AgentId a, std::uint32_t i, ConstraintTable& t, bool lengths) {
     for (; i != 0; i = nodes[i].parent) {
-      addFor(a, nodes[i].constraint, t);
+      if (lengths || nodes[i].constraint.kind != ConstraintKind::Length) {
+        addFor(a, nodes[i].constraint, t);
+      }
     }
+  };
+  auto addConstraints = [&](AgentId a, std::uint32_t i, ConstraintTable& t) {
+    addConstraintsOf(a, i, t, true);
   };
   // The paths of node i: for each agent, the latest path given to it on the way to the root
   // (a bypass's adopted path is later than the node's own).
@@ -406,7 +413,7 @@ SolveResult CbsSolver::solve(const SolveInput& input) {
           constraintFor(conflict->b, conflict->place_b, motion, conflict->t,
                         inst.roadmap(conflict->b)),
       };
-      bool target_split = false;
+      bool special_split = false;  // a target or corridor split, which disjoint splitting leaves
       if (params_.target_reasoning) {
         // A target conflict: one agent (the later to arrive when both are) rests at its goal.
         // Either its arrival is later than t, or it rests there at every time from t on, and
@@ -421,30 +428,25 @@ SolveResult CbsSolver::solve(const SolveInput& input) {
           branches[r] = Constraint{resting_agent, ConstraintKind::Length, goal, goal, conflict->t};
           branches[1 - r] = Constraint{
               other, ConstraintKind::AvoidResting, goal, kNoVertex, conflict->t, resting_agent};
-          target_split = true;
+          special_split = true;
         }
       }
-      if (corridors && !target_split) {
+      if (corridors && !special_split) {
         // Two agents crossing a corridor in opposite directions: one of them reaches its far
         // end late (corridor_reasoning.hpp).
         const auto ranges = session.timeConflicts([&] {
           return corridors->branches(
               *conflict, solution,
-              [&](AgentId a, ConstraintTable& t) {
-                for (std::uint32_t i = id; i != 0; i = nodes[i].parent) {
-                  const Constraint& c = nodes[i].constraint;
-                  if (c.kind != ConstraintKind::Length) addFor(a, c, t);
-                }
-              },
+              [&](AgentId a, ConstraintTable& t) { addConstraintsOf(a, id, t, false); },
               input.termination);
         });
         if (ranges) {
           branches[0] = (*ranges)[0];
           branches[1] = (*ranges)[1];
-          target_split = true;
+          special_split = true;
         }
       }
-      if (params_.disjoint_splitting && !target_split) {
+      if (params_.disjoint_splitting && !special_split) {
         // Disjoint splitting: one agent at its place then, or not. The other agents keep off
         // every place conflicting with it in the first branch, so the branches share no solution.
         for (int i = 0; i < 2; ++i) {
