@@ -25,12 +25,18 @@ enum class ConstraintKind : std::uint8_t {
   /// t + 1 (waiting when to == from, else traversing that edge of one timestep); every other
   /// agent must keep off the places and motions that conflict with it then (disjoint splitting).
   Positive,
+  /// The agent may not be at any lattice point of the straight lattice segment from vertex
+  /// `from` to vertex `to` (one lattice row or column; lattice roadmaps only) at time t minus
+  /// the point's lattice distance to `to`: `to` at t, its neighbour towards `from` at t - 1, and
+  /// so on (rectangle reasoning's barrier). Points without a vertex are skipped.
+  Barrier,
 };
 
 /// Forbids one agent one vertex at one time, or one edge (or wait) started at one time; or, for
 /// target reasoning, bounds its arrival time from below (Length), or keeps it away from another
 /// agent resting at its goal from t on (AvoidResting); or forbids it one vertex at every time up
-/// to t (Range); or requires it at one place at one time (Positive).
+/// to t (Range); or requires it at one place at one time (Positive); or forbids it a lattice
+/// segment at times that rise along it (Barrier).
 struct Constraint {
   AgentId agent = 0;
   ConstraintKind kind = ConstraintKind::Vertex;

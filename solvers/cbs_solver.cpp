@@ -11,6 +11,7 @@
 #include "mrmp/error.hpp"
 #include "mrmp/solvers/cbs_heuristic.hpp"
 #include "mrmp/solvers/corridor_reasoning.hpp"
+#include "mrmp/solvers/rectangle_reasoning.hpp"
 #include "mrmp/solvers/reservation.hpp"
 #include "mrmp/solvers/solver_common.hpp"
 #include "mrmp/solvers/team_view.hpp"
@@ -26,7 +27,7 @@ CbsSolver::Params CbsSolver::Params::fromList(const ParamList& list, const Param
   rejectUnknown(solver, list,
                 {"ll_max_expansions", "hl_conflict_ties", "ll_cat", "prioritize_conflicts",
                  "bypass", "heuristic", "low_level", "target_reasoning", "corridor_reasoning",
-                 "disjoint_splitting", "wdg_nodes"});
+                 "disjoint_splitting", "rectangle_reasoning", "wdg_nodes"});
   Params p = defaults;
   for (const auto& [k, v] : list) {
     if (k == "ll_max_expansions") p.low_level.max_expansions = parseUnsigned(k, v);
@@ -37,6 +38,7 @@ CbsSolver::Params CbsSolver::Params::fromList(const ParamList& list, const Param
     if (k == "target_reasoning") p.target_reasoning = parseBool(k, v);
     if (k == "corridor_reasoning") p.corridor_reasoning = parseBool(k, v);
     if (k == "disjoint_splitting") p.disjoint_splitting = parseBool(k, v);
+    if (k == "rectangle_reasoning") p.rectangle_reasoning = parseBool(k, v);
     if (k == "wdg_nodes") {
       p.wdg_nodes = parseUnsigned(k, v);
       if (p.wdg_nodes == 0) throw InputError("parameter 'wdg_nodes': expected 1 or more, got 0");
@@ -71,6 +73,7 @@ ParamList CbsSolver::Params::toList() const {
   if (target_reasoning) list.emplace_back("target_reasoning", "true");
   if (corridor_reasoning) list.emplace_back("corridor_reasoning", "true");
   if (disjoint_splitting) list.emplace_back("disjoint_splitting", "true");
+  if (rectangle_reasoning) list.emplace_back("rectangle_reasoning", "true");
   if (low_level.kind != LowLevelKind::AStar) {
     list.emplace_back("low_level", lowLevelName(low_level.kind));
   }
@@ -307,13 +310,29 @@ SolveResult CbsSolver::solve(const SolveInput& input) {
       }
     }
   };
+  // Rectangle reasoning: with MDDs, each conflict's best rectangle, found while classifying it
+  // (a cardinal rectangle makes its conflict cardinal).
+  std::unique_ptr<detail::RectangleReasoner> rectangles;
+  if (params_.rectangle_reasoning) {
+    rectangles = std::make_unique<detail::RectangleReasoner>(inst, input.conflicts);
+  }
+  std::vector<std::optional<detail::RectangleReasoner::Rectangle>> rectangle_of;
   auto classify = [&](const std::vector<Conflict>& conflicts) {
     session.timeConflicts([&] {
       classes.clear();
+      rectangle_of.clear();
       for (const Conflict& c : conflicts) {
-        classes.push_back(detail::CbsReasoner::classify(
-            c, reasoner->mdd(c.a, cnode_of[c.a], arrivalTime(solution[c.a])),
-            reasoner->mdd(c.b, cnode_of[c.b], arrivalTime(solution[c.b]))));
+        const Mdd& ma = reasoner->mdd(c.a, cnode_of[c.a], arrivalTime(solution[c.a]));
+        const Mdd& mb = reasoner->mdd(c.b, cnode_of[c.b], arrivalTime(solution[c.b]));
+        classes.push_back(detail::CbsReasoner::classify(c, ma, mb));
+        if (!rectangles) continue;
+        rectangle_of.emplace_back();
+        if (classes.back() == detail::Cardinality::Cardinal) continue;
+        rectangle_of.back() = rectangles->find(c, solution, &ma, &mb);
+        if (!rectangle_of.back()) continue;
+        const int cardinal = rectangle_of.back()->cardinal;
+        if (cardinal == 2) classes.back() = detail::Cardinality::Cardinal;
+        if (cardinal == 1) classes.back() = detail::Cardinality::SemiCardinal;
       }
       return 0;
     });
@@ -333,11 +352,13 @@ SolveResult CbsSolver::solve(const SolveInput& input) {
     if (!params_.prioritize_conflicts) {
       return &*std::min_element(conflicts.begin(), conflicts.end(), earlier);
     }
-    // Among equally cardinal conflicts: target conflicts, then corridor conflicts, then time.
+    // Among equally cardinal conflicts: target conflicts, then corridor conflicts, then
+    // rectangles, then time.
     auto kind = [&](const Conflict& c) {
       if (params_.target_reasoning && isTarget(c)) return 0;
       if (corridors && corridors->inCorridor(c)) return 1;
-      return 2;
+      if (!rectangle_of.empty() && rectangle_of[std::size_t(&c - conflicts.data())]) return 2;
+      return 3;
     };
     std::size_t best = 0;
     int best_kind = kind(conflicts[0]);
@@ -413,7 +434,8 @@ SolveResult CbsSolver::solve(const SolveInput& input) {
           constraintFor(conflict->b, conflict->place_b, motion, conflict->t,
                         inst.roadmap(conflict->b)),
       };
-      bool special_split = false;  // a target or corridor split, which disjoint splitting leaves
+      // A target, corridor or rectangle split, which disjoint splitting leaves.
+      bool special_split = false;
       if (params_.target_reasoning) {
         // A target conflict: one agent (the later to arrive when both are) rests at its goal.
         // Either its arrival is later than t, or it rests there at every time from t on, and
@@ -443,6 +465,20 @@ SolveResult CbsSolver::solve(const SolveInput& input) {
         if (ranges) {
           branches[0] = (*ranges)[0];
           branches[1] = (*ranges)[1];
+          special_split = true;
+        }
+      }
+      if (rectangles && !special_split) {
+        // Two agents crossing a rectangle on Manhattan paths: one of them keeps off its far
+        // side at the earliest times (rectangle_reasoning.hpp).
+        const auto index = std::size_t(conflict - node_conflicts.data());
+        const auto rectangle = session.timeConflicts([&] {
+          return reasoning ? rectangle_of[index]
+                           : rectangles->find(*conflict, solution, nullptr, nullptr);
+        });
+        if (rectangle) {
+          branches[0] = rectangle->branches[0];
+          branches[1] = rectangle->branches[1];
           special_split = true;
         }
       }

@@ -191,6 +191,7 @@ class CbsSolver : public Solver {
     bool target_reasoning = false;                ///< "target_reasoning": length constraints
     bool corridor_reasoning = false;              ///< "corridor_reasoning": range constraints
     bool disjoint_splitting = false;              ///< "disjoint_splitting": positive constraints
+    bool rectangle_reasoning = false;             ///< "rectangle_reasoning": barriers
     /// "wdg_nodes": high-level nodes of each pair's two-agent CBS (heuristic=wdg only; >= 1).
     std::uint64_t wdg_nodes = detail::CbsReasoner::kDefaultPairNodeBudget;
 

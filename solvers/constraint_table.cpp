@@ -1,6 +1,7 @@
 #include "mrmp/solvers/constraint_table.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <stdexcept>
 
 namespace mrmp {
@@ -66,6 +67,21 @@ void ConstraintTable::requireArrivalAfter(Timestep t) {
   last_time_ = std::max(last_time_, t);
 }
 
+void ConstraintTable::addBarrier(const Constraint& c, const Roadmap& roadmap) {
+  if (!roadmap.lattice()) throw std::invalid_argument("ConstraintTable: a barrier off a lattice");
+  const std::int32_t x0 = roadmap.latticeX(c.from), y0 = roadmap.latticeY(c.from);
+  const std::int32_t x1 = roadmap.latticeX(c.to), y1 = roadmap.latticeY(c.to);
+  if (x0 != x1 && y0 != y1) {
+    throw std::invalid_argument("ConstraintTable: a barrier not along a lattice row or column");
+  }
+  const std::int32_t dx = x1 > x0 ? 1 : x1 < x0 ? -1 : 0, dy = y1 > y0 ? 1 : y1 < y0 ? -1 : 0;
+  const std::int32_t steps = std::abs(x1 - x0) + std::abs(y1 - y0);
+  for (std::int32_t k = 0; k <= steps; ++k) {
+    const VertexId v = roadmap.latticeVertex(x1 - k * dx, y1 - k * dy);
+    if (v != kNoVertex) forbidVertex(v, c.t - k);
+  }
+}
+
 void ConstraintTable::add(const Constraint& c, const Roadmap& roadmap) {
   if (c.kind == ConstraintKind::Vertex) {
     forbidVertex(c.from, c.t);
@@ -76,6 +92,8 @@ void ConstraintTable::add(const Constraint& c, const Roadmap& roadmap) {
     for (Timestep t = 0; t <= c.t; ++t) forbidVertex(c.from, t);
   } else if (c.kind == ConstraintKind::Length) {
     requireArrivalAfter(c.t);
+  } else if (c.kind == ConstraintKind::Barrier) {
+    addBarrier(c, roadmap);
   } else if (c.kind == ConstraintKind::AvoidResting) {
     throw std::invalid_argument("ConstraintTable: an avoid-resting constraint needs the conflicts");
   } else if (c.from == c.to) {

@@ -51,10 +51,11 @@ class ConstraintTable {
   void requireArrivalAfter(Timestep t);
   /// Adds a CBS constraint (of this table's agent) on `roadmap`: a vertex, edge or wait
   /// constraint, a range constraint (one vertex at every time in [0, t]), a positive
-  /// constraint (requireVertex at t, and at t + 1 for a move), or a length constraint
-  /// (requireArrivalAfter). What a positive constraint asks of the other agents is not added
-  /// here: it needs the conflict model (momentReservations in reservation.hpp). Throws
-  /// std::invalid_argument for an edge constraint on a non-edge and for
+  /// constraint (requireVertex at t, and at t + 1 for a move), a barrier (a vertex constraint
+  /// for each lattice point of its segment; throws std::invalid_argument off a lattice or off a
+  /// row or column), or a length constraint (requireArrivalAfter). What a positive constraint asks
+  /// of the other agents is not added here: it needs the conflict model (momentReservations in
+  /// reservation.hpp). Throws std::invalid_argument for an edge constraint on a non-edge and for
   /// ConstraintKind::AvoidResting, which needs the conflict model (addResting in reservation.hpp).
   void add(const Constraint& c, const Roadmap& roadmap);
 
@@ -124,6 +125,7 @@ class ConstraintTable {
   }
   void insert(std::uint32_t kind, std::uint32_t id, Timestep t, bool permanent);
   bool requirementForbids(VertexId v, Timestep t) const noexcept;
+  void addBarrier(const Constraint& c, const Roadmap& roadmap);
 
   VertexId goal_;
   Timestep last_time_ = -1;

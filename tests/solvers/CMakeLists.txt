@@ -10,4 +10,5 @@ mrmp_add_test(solvers_cbs_target_test SOURCES cbs_target_test.cpp LIBS mrmp::env
 mrmp_add_test(solvers_low_level_test SOURCES low_level_test.cpp LIBS mrmp::envs mrmp::solvers)
 mrmp_add_test(solvers_pbs_params_test SOURCES pbs_params_test.cpp LIBS mrmp::envs mrmp::solvers)
 mrmp_add_test(solvers_cbs_corridor_test SOURCES cbs_corridor_test.cpp LIBS mrmp::envs mrmp::solvers)
+mrmp_add_test(solvers_cbs_rectangle_test SOURCES cbs_rectangle_test.cpp LIBS mrmp::envs mrmp::solvers)
 mrmp_add_test(solvers_cbs_disjoint_test SOURCES cbs_disjoint_test.cpp LIBS mrmp::envs mrmp::solvers)

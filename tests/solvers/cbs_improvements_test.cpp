@@ -88,7 +88,11 @@ std::vector<Variant> variants() {
           {"cbs", {{"disjoint_splitting", "true"}}},
           {"cbs", {{"disjoint_splitting", "true"}, {"prioritize_conflicts", "true"}}},
           {"cbs", {{"disjoint_splitting", "true"}, {"target_reasoning", "true"}}},
-          {"cbsh", {{"disjoint_splitting", "false"}}}};
+          {"cbsh", {{"disjoint_splitting", "false"}}},
+          {"cbs", {{"rectangle_reasoning", "true"}}},
+          {"cbs", {{"rectangle_reasoning", "true"}, {"prioritize_conflicts", "true"}}},
+          {"cbs", {{"rectangle_reasoning", "true"}, {"heuristic", "wdg"}}},
+          {"cbsh", {{"rectangle_reasoning", "true"}}}};
 }
 
 std::string describe(const Variant& v) {
