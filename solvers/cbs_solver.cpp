@@ -57,6 +57,7 @@ CbsSolver::Params CbsSolver::Params::cbsh() {
   p.target_reasoning = true;
   p.corridor_reasoning = true;
   p.disjoint_splitting = true;
+  p.rectangle_reasoning = true;
   return p;
 }
 

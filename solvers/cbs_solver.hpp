@@ -113,12 +113,34 @@
 ///   first agent; giving it to the second instead was worse on random-32-32-10 and den312d
 ///   (e.g. 16,061 nodes instead of 1,789 on random scenario 2 with 76 agents).
 ///
-/// Not implemented: rectangle symmetry reasoning, which relies on Manhattan-optimal paths on a
-/// 4-connected unit grid with vertex and swap conflicts, not on our roadmaps and footprint
-/// conflicts.
-///
+/// - "rectangle_reasoning" (Li, Harabor, Stuckey, Ma, Koenig, "Symmetry-Breaking Constraints
+///   for Grid-Based Multi-Agent Path Finding", AAAI 2019), on 4-connected lattice roadmaps with
+///   unit edges at any resolution (solvers/rectangle_reasoning.hpp): two agents whose paths
+///   start as Manhattan paths from starts at one distance from a rectangle cross it at equal
+///   times, so every solution has one of them keep off its side of the rectangle's far corner
+///   at the earliest times it could be there (barrier constraints, ConstraintKind::Barrier). A
+///   conflict that neither target nor corridor reasoning splits splits into the two barriers
+///   when both current paths break theirs. With MDDs (prioritize_conflicts or a heuristic),
+///   every conflict that is not cardinal gets its best rectangle, and one whose barriers both
+///   raise their agent's cost counts as cardinal (one that raises one, as semi-cardinal); with
+///   prioritize_conflicts, rectangle conflicts go after target and corridor conflicts and before
+///   the others among equally cardinal ones. Unlike the published version (which starts the
+///   rectangle at MDD singletons), the rectangle starts at the agents' start vertices, where the
+///   Manhattan bound holds for every path below the node. It applies at r >= 2 too (a meeting
+///   at one vertex is a collision there as well), but footprints collide on neighbouring
+///   vertices before the agents meet, so it prunes less. Roadmaps that are not such lattices
+///   (PRMs, lattices with diagonal or longer edges) never get a rectangle.
+///   Measured in cbsh (peer_table, r = 1, scenarios 1-3 of the five maps of issue 13, 30 s of
+///   CPU, one run, load average about 2 on 2 cores): the medians of the largest k solved rose
+///   from 76 to 84 on random-32-32-10, from 48 to 56 on den312d and from 100 to 120 on
+///   empty-32-32, and stayed 36 on room-32-32-4 and 24 on maze-32-32-2. Applying only rectangles
+///   with cost-raising barriers was worse (mrmp solve -s cbsh, 12 instances at the frontier of
+///   random-32-32-10 and den312d, 20 s each, one run: 10 solved with every rectangle, 9 with
+///   those that have at least one cost-raising barrier, 6 with those that have two, 7 without
+///   rectangle reasoning).
+
 /// Registry name "cbsh": this class with prioritize_conflicts, bypass, heuristic=wdg,
-/// target_reasoning, corridor_reasoning and disjoint_splitting. With
+/// target_reasoning, corridor_reasoning, disjoint_splitting and rectangle_reasoning. With
 /// dg instead of wdg it was the best combination measured first (random-32-32-10, room-32-32-4,
 /// maze-32-32-2 at r = 1 and 2, scenarios 1-2, 10 to 30 agents, 20 s each, one run on a loaded
 /// machine): it solved 27 of 28 instances (vanilla 23, prioritisation or bypass alone 23-25, cg
@@ -202,7 +224,7 @@ class CbsSolver : public Solver {
     static Params fromList(const ParamList& list, const Params& defaults,
                            const std::string& solver);
     /// The defaults of "cbsh": prioritize_conflicts, bypass, heuristic=wdg, target_reasoning,
-    /// corridor_reasoning, disjoint_splitting.
+    /// corridor_reasoning, disjoint_splitting, rectangle_reasoning.
     static Params cbsh();
     /// The parameters as key/value pairs; the improvements are listed only when on.
     ParamList toList() const;

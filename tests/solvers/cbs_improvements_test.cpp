@@ -56,8 +56,8 @@ SolveResult solveWith(const std::string& solver, const Problem& p, const ParamLi
   return s->solve(SolveInput{p.instance, *p.conflicts, term, nullptr});
 }
 
-// Every option alone, the combinations, and cbsh (prioritize_conflicts, bypass, wdg and target
-// reasoning) with and without target reasoning.
+// Every option alone, the combinations, and cbsh (prioritize_conflicts, bypass, wdg, target,
+// corridor and rectangle reasoning, disjoint splitting) with each of its reasonings off.
 struct Variant {
   std::string solver;
   ParamList params;
@@ -92,7 +92,7 @@ std::vector<Variant> variants() {
           {"cbs", {{"rectangle_reasoning", "true"}}},
           {"cbs", {{"rectangle_reasoning", "true"}, {"prioritize_conflicts", "true"}}},
           {"cbs", {{"rectangle_reasoning", "true"}, {"heuristic", "wdg"}}},
-          {"cbsh", {{"rectangle_reasoning", "true"}}}};
+          {"cbsh", {{"rectangle_reasoning", "false"}}}};
 }
 
 std::string describe(const Variant& v) {
@@ -276,6 +276,7 @@ TEST(CbsImprovements, ParametersAreParsedAndRecorded) {
   EXPECT_TRUE(has(params, "target_reasoning", "true"));
   EXPECT_TRUE(has(params, "corridor_reasoning", "true"));
   EXPECT_TRUE(has(params, "disjoint_splitting", "true"));
+  EXPECT_TRUE(has(params, "rectangle_reasoning", "true"));
   EXPECT_TRUE(has(params, "wdg_nodes", "4"));
   EXPECT_TRUE(has(makeSolver("cbsh", {{"wdg_nodes", "16"}})->params(), "wdg_nodes", "16"));
   // Listed only with wdg, the only heuristic that uses it.

@@ -128,7 +128,9 @@ TEST(CbsRectangle, BarriersResolveTwoAgentsCrossingARectangle) {
       EXPECT_EQ(sumOfCosts(rect.solution), sumOfCosts(vanilla.solution));
       // Vanilla CBS tries the meeting at every point of the rectangle; the barriers decide at
       // once which agent goes around.
-      if (name == "r = 1") EXPECT_LE(rect.stats.hl_expanded, 3u);
+      if (name == "r = 1") {
+        EXPECT_LE(rect.stats.hl_expanded, 3u);
+      }
       EXPECT_GT(vanilla.stats.hl_expanded, 4 * rect.stats.hl_expanded);
     }
   }
@@ -162,8 +164,8 @@ TEST(CbsRectangle, OptimalOnRandomOpenGrids) {
              {"cbs", {{"rectangle_reasoning", "true"}, {"prioritize_conflicts", "true"}}},
              {"cbs", {{"rectangle_reasoning", "true"}, {"heuristic", "cg"}}},
              {"cbs", {{"rectangle_reasoning", "true"}, {"disjoint_splitting", "true"}}},
-             {"cbsh", {{"rectangle_reasoning", "true"}}},
-             {"cbsh", {{"rectangle_reasoning", "true"}, {"disjoint_splitting", "false"}}}}) {
+             {"cbsh", {}},
+             {"cbsh", {{"disjoint_splitting", "false"}}}}) {
       const SolveResult res = solveWith(solver, p, 20, params);
       ASSERT_TRUE(res.solved()) << solver;
       expectValid(p, res);
