@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "cbs_option_checks.hpp"
 #include "grid_instances.hpp"
 #include "mrmp/constraint.hpp"
 #include "mrmp/solvers/constraint_table.hpp"
@@ -134,52 +135,23 @@ TEST(CbsCorridor, OptimalWithEveryLowLevelAndResolution) {
 // Random narrow maps (a third of the cells blocked, so corridors everywhere) at r = 1 and 2:
 // corridor reasoning and disjoint splitting, alone and in cbsh, keep vanilla CBS's optimal cost.
 TEST(CbsCorridor, OptimalOnRandomNarrowMaps) {
-  std::mt19937_64 rng(21);
-  int compared = 0;
-  for (int trial = 0; trial < 60; ++trial) {
-    const int r = trial % 4 == 3 ? 2 : 1;
-    const int w = r == 1 ? 7 : 5, h = r == 1 ? 5 : 3, agents = r == 1 ? 4 : 2;
-    GridMap map(w, h);
-    for (int k = 0; k < w * h / 3; ++k) map.setBlocked(int(rng() % w), int(rng() % h));
-    const auto cells = testing::randomStartsAndGoals(map, agents, rng);
-    if (!cells) continue;
-    Problem p;
-    try {
-      p = gridProblem(map, r, *cells);
-    } catch (const InputError&) {
-      continue;  // an unreachable goal: not a test instance
-    }
-    SCOPED_TRACE("trial " + std::to_string(trial));
-    const SolveResult vanilla = solveWith("cbs", p, 2, {{"low_level", "sipp"}});
-    if (!vanilla.solved()) continue;  // unsolvable, or too hard for a unit test
-    for (const auto& [solver, params] : std::vector<std::pair<std::string, ParamList>>{
-             {"cbs", {{"corridor_reasoning", "true"}}},
-             {"cbs", {{"corridor_reasoning", "true"}, {"low_level", "sipp"}}},
-             {"cbsh", {}},
-             {"cbs", {{"disjoint_splitting", "true"}}},
-             {"cbs", {{"disjoint_splitting", "true"}, {"low_level", "sipp"}}},
-             {"cbsh", {{"disjoint_splitting", "false"}}}}) {
-      const SolveResult res = solveWith(solver, p, 20, params);
-      ASSERT_TRUE(res.solved()) << solver;
-      expectValid(p, res);
-      EXPECT_EQ(sumOfCosts(res.solution), sumOfCosts(vanilla.solution)) << solver;
-    }
-    ++compared;
-  }
+  const int compared = testing::compareWithVanillaOnRandomGrids(
+      21, 60,
+      [](int trial) {
+        return trial % 4 == 3 ? testing::RandomGrid{5, 3, 5, 2, 2}
+                              : testing::RandomGrid{7, 5, 11, 1, 4};
+      },
+      {{"cbs", {{"corridor_reasoning", "true"}}},
+       {"cbs", {{"corridor_reasoning", "true"}, {"low_level", "sipp"}}},
+       {"cbsh", {}},
+       {"cbs", {{"disjoint_splitting", "true"}}},
+       {"cbs", {{"disjoint_splitting", "true"}, {"low_level", "sipp"}}},
+       {"cbsh", {{"disjoint_splitting", "false"}}}});
   EXPECT_GE(compared, 20);
 }
 
 TEST(CbsCorridor, ParameterIsParsedAndRecorded) {
-  auto has = [](const ParamList& l, const std::string& k) {
-    return std::any_of(l.begin(), l.end(), [&](const auto& kv) { return kv.first == k; });
-  };
-  EXPECT_FALSE(has(makeSolver("cbs")->params(), "corridor_reasoning"));
-  const ParamList on = makeSolver("cbs", {{"corridor_reasoning", "true"}})->params();
-  EXPECT_NE(std::find(on.begin(), on.end(),
-                      std::make_pair(std::string("corridor_reasoning"), std::string("true"))),
-            on.end());
-  EXPECT_THROW(makeSolver("cbs", {{"corridor_reasoning", "maybe"}}), InputError);
-  EXPECT_THROW(makeSolver("cbswp", {{"corridor_reasoning", "true"}}), InputError);
+  testing::expectBooleanCbsOption("corridor_reasoning", /*in_cbsh=*/true);
 }
 
 }  // namespace

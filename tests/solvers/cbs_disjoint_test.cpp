@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <string>
 
+#include "cbs_option_checks.hpp"
 #include "corridor_roadmap.hpp"
 #include "grid_instances.hpp"
 #include "mrmp/constraint.hpp"
@@ -114,19 +115,7 @@ TEST(CbsDisjoint, FewerNodesThanVanillaOnACrossingRoomAndTheSameCost) {
 }
 
 TEST(CbsDisjoint, ParameterIsParsedAndRecorded) {
-  auto has = [](const ParamList& l, const std::string& k) {
-    return std::any_of(l.begin(), l.end(), [&](const auto& kv) { return kv.first == k; });
-  };
-  EXPECT_FALSE(has(makeSolver("cbs")->params(), "disjoint_splitting"));
-  EXPECT_TRUE(has(makeSolver("cbsh")->params(), "disjoint_splitting"));
-  EXPECT_FALSE(
-      has(makeSolver("cbsh", {{"disjoint_splitting", "false"}})->params(), "disjoint_splitting"));
-  const ParamList on = makeSolver("cbs", {{"disjoint_splitting", "true"}})->params();
-  EXPECT_NE(std::find(on.begin(), on.end(),
-                      std::make_pair(std::string("disjoint_splitting"), std::string("true"))),
-            on.end());
-  EXPECT_THROW(makeSolver("cbs", {{"disjoint_splitting", "2"}}), InputError);
-  EXPECT_THROW(makeSolver("pbs", {{"disjoint_splitting", "true"}}), InputError);
+  testing::expectBooleanCbsOption("disjoint_splitting", /*in_cbsh=*/true);
 }
 
 }  // namespace

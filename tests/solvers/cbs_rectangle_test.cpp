@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "cbs_option_checks.hpp"
 #include "grid_instances.hpp"
 #include "mrmp/constraint.hpp"
 #include "mrmp/solvers/constraint_table.hpp"
@@ -140,53 +141,24 @@ TEST(CbsRectangle, BarriersResolveTwoAgentsCrossingARectangle) {
 // reasoning alone, with each low level, with the MDD classification and in cbsh keeps vanilla
 // CBS's optimal cost.
 TEST(CbsRectangle, OptimalOnRandomOpenGrids) {
-  std::mt19937_64 rng(31);
-  int compared = 0;
-  for (int trial = 0; trial < 60; ++trial) {
-    const int r = trial % 4 == 3 ? 2 : 1;
-    const int w = r == 1 ? 7 : 4, h = r == 1 ? 7 : 4, agents = r == 1 ? 10 : 3;
-    GridMap map(w, h);
-    for (int k = 0; k < (r == 1 ? 3 : 2); ++k) map.setBlocked(int(rng() % w), int(rng() % h));
-    const auto cells = testing::randomStartsAndGoals(map, agents, rng);
-    if (!cells) continue;
-    Problem p;
-    try {
-      p = gridProblem(map, r, *cells);
-    } catch (const InputError&) {
-      continue;  // an unreachable goal: not a test instance
-    }
-    SCOPED_TRACE("trial " + std::to_string(trial));
-    const SolveResult vanilla = solveWith("cbs", p, 2, {{"low_level", "sipp"}});
-    if (!vanilla.solved()) continue;  // unsolvable, or too hard for a unit test
-    for (const auto& [solver, params] : std::vector<std::pair<std::string, ParamList>>{
-             {"cbs", {{"rectangle_reasoning", "true"}}},
-             {"cbs", {{"rectangle_reasoning", "true"}, {"low_level", "sipp"}}},
-             {"cbs", {{"rectangle_reasoning", "true"}, {"prioritize_conflicts", "true"}}},
-             {"cbs", {{"rectangle_reasoning", "true"}, {"heuristic", "cg"}}},
-             {"cbs", {{"rectangle_reasoning", "true"}, {"disjoint_splitting", "true"}}},
-             {"cbsh", {}},
-             {"cbsh", {{"disjoint_splitting", "false"}}}}) {
-      const SolveResult res = solveWith(solver, p, 20, params);
-      ASSERT_TRUE(res.solved()) << solver;
-      expectValid(p, res);
-      EXPECT_EQ(sumOfCosts(res.solution), sumOfCosts(vanilla.solution)) << solver;
-    }
-    ++compared;
-  }
+  const int compared = testing::compareWithVanillaOnRandomGrids(
+      31, 60,
+      [](int trial) {
+        return trial % 4 == 3 ? testing::RandomGrid{4, 4, 2, 2, 3}
+                              : testing::RandomGrid{7, 7, 3, 1, 10};
+      },
+      {{"cbs", {{"rectangle_reasoning", "true"}}},
+       {"cbs", {{"rectangle_reasoning", "true"}, {"low_level", "sipp"}}},
+       {"cbs", {{"rectangle_reasoning", "true"}, {"prioritize_conflicts", "true"}}},
+       {"cbs", {{"rectangle_reasoning", "true"}, {"heuristic", "cg"}}},
+       {"cbs", {{"rectangle_reasoning", "true"}, {"disjoint_splitting", "true"}}},
+       {"cbsh", {}},
+       {"cbsh", {{"disjoint_splitting", "false"}}}});
   EXPECT_GE(compared, 40);
 }
 
 TEST(CbsRectangle, ParameterIsParsedAndRecorded) {
-  auto has = [](const ParamList& l, const std::string& k) {
-    return std::any_of(l.begin(), l.end(), [&](const auto& kv) { return kv.first == k; });
-  };
-  EXPECT_FALSE(has(makeSolver("cbs")->params(), "rectangle_reasoning"));
-  const ParamList on = makeSolver("cbs", {{"rectangle_reasoning", "true"}})->params();
-  EXPECT_NE(std::find(on.begin(), on.end(),
-                      std::make_pair(std::string("rectangle_reasoning"), std::string("true"))),
-            on.end());
-  EXPECT_THROW(makeSolver("cbs", {{"rectangle_reasoning", "maybe"}}), InputError);
-  EXPECT_THROW(makeSolver("cbswp", {{"rectangle_reasoning", "true"}}), InputError);
+  testing::expectBooleanCbsOption("rectangle_reasoning", /*in_cbsh=*/true);
 }
 
 }  // namespace
