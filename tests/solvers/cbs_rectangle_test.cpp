@@ -81,18 +81,16 @@ TEST(RectangleReasoner, FindsTheBarriersOfTwoAgentsCrossingARectangle) {
   EXPECT_EQ(rect->cardinal, 0);  // no MDDs given
   // Agent 0 (entering from the left) keeps off the far column x = 4 at 4, 5, 6; agent 1
   // (entering from below) off the far row y = 4 at the same times.
-  const Constraint& b0 = rect->branches[0];
-  EXPECT_EQ(b0.agent, 0u);
-  EXPECT_EQ(b0.kind, ConstraintKind::Barrier);
-  EXPECT_EQ(b0.from, cell(4, 2));
-  EXPECT_EQ(b0.to, cell(4, 4));
-  EXPECT_EQ(b0.t, 6);
-  const Constraint& b1 = rect->branches[1];
-  EXPECT_EQ(b1.agent, 1u);
-  EXPECT_EQ(b1.kind, ConstraintKind::Barrier);
-  EXPECT_EQ(b1.from, cell(2, 4));
-  EXPECT_EQ(b1.to, cell(4, 4));
-  EXPECT_EQ(b1.t, 6);
+  auto expectBarrier = [](const Constraint& b, AgentId agent, VertexId from, VertexId to,
+                          Timestep t) {
+    EXPECT_EQ(b.agent, agent);
+    EXPECT_EQ(b.kind, ConstraintKind::Barrier);
+    EXPECT_EQ(b.from, from);
+    EXPECT_EQ(b.to, to);
+    EXPECT_EQ(b.t, t);
+  };
+  expectBarrier(rect->branches[0], 0, cell(4, 2), cell(4, 4), 6);
+  expectBarrier(rect->branches[1], 1, cell(2, 4), cell(4, 4), 6);
 
   // Starts at different distances from the rectangle: agent 0 from (0, 3) along y = 3.
   const Problem q = gridProblem(openGrid(), 1, {{0, 3, 6, 4}, {2, 0, 4, 6}});
