@@ -62,6 +62,9 @@ class PbsSolver : public Solver {
     PriorityConflict conflict = PriorityConflict::Newest;
     /// "siblings": eager | lazy | cost, which children an expansion makes (PrioritySiblings).
     PrioritySiblings siblings = PrioritySiblings::Lazy;
+    /// "restart": with lazy or cost siblings, expansions per agent before the search starts
+    /// over with eager siblings (0: never).
+    std::uint32_t restart_per_agent = 0;
     static Params fromList(const ParamList& list);
     ParamList toList() const;
   };

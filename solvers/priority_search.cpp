@@ -56,6 +56,9 @@ class Search {
         choice_(options.conflict),
         siblings_(options.order == PriorityOrder::DepthFirst ? options.siblings
                                                              : PrioritySiblings::Eager),
+        restart_after_(siblings_ == PrioritySiblings::Eager
+                           ? 0
+                           : std::uint64_t(options.restart_per_agent) * input.instance.size()),
         session_(input, options.low_level),
         n_(AgentId(input.instance.size())),
         view_(input.conflicts, input.instance, options.avoidance_table) {}
@@ -80,6 +83,7 @@ class Search {
   PriorityOrder order_;
   PriorityConflict choice_;
   PrioritySiblings siblings_;
+  std::uint64_t restart_after_;  // expansions before the eager restart (0: none)
   SolveSession session_;
   AgentId n_;
   std::vector<Node> nodes_;
@@ -284,6 +288,14 @@ SolveResult Search::run() {
     if (const StopReason why = input_.termination.check(stats.hl_expanded);
         why != StopReason::None) {
       return session_.finish(statusFor(why));
+    }
+    if (restart_after_ != 0 && stats.hl_expanded == restart_after_) {
+      // The lazy dive found nothing: start over from the root, making both children each time.
+      siblings_ = PrioritySiblings::Eager;
+      stack.clear();
+      nodes_.erase(nodes_.begin() + 1, nodes_.end());
+      pool_.erase(pool_.begin() + n_, pool_.end());
+      push(0);
     }
     std::uint32_t id;
     if (order_ == PriorityOrder::DepthFirst && stack.back().pending) {

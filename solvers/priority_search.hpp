@@ -46,6 +46,9 @@ struct PriorityOptions {
   bool avoidance_table = true;  ///< low-level ties by conflicts with the agents not above
   PriorityConflict conflict = PriorityConflict::Earliest;
   PrioritySiblings siblings = PrioritySiblings::Eager;  ///< depth first only
+  /// Depth first with lazy or cost siblings: after this many expansions per agent without a
+  /// solution, start over from the root with eager siblings (0: never).
+  std::uint32_t restart_per_agent = 0;
 };
 
 /// Runs the priority search. A node holds a set of priority pairs and one path per agent. Its
@@ -56,7 +59,8 @@ struct PriorityOptions {
 /// With `avoidance_table`, the low level breaks ties between equally short paths by fewer
 /// conflicts with the agents that are not above it (a conflict avoidance table of the conflict
 /// model), the root's paths included (each avoids the agents planned before it).
-/// `options.conflict` picks the conflict a node is split on.
+/// `options.conflict` picks the conflict a node is split on; `options.restart_per_agent` bounds
+/// a lazy dive before the search starts over with eager siblings.
 SolveResult prioritySearch(const SolveInput& input, const PriorityOptions& options);
 
 }  // namespace mrmp::detail

@@ -81,10 +81,17 @@ SolveResult CbswpSolver::solve(const SolveInput& input) {
 }
 
 PbsSolver::Params PbsSolver::Params::fromList(const ParamList& list) {
-  Params p = priorityParams<Params>("pbs", list, {"conflict", "siblings"});
+  Params p = priorityParams<Params>("pbs", list, {"conflict", "siblings", "restart"});
   for (const auto& [k, v] : list) {
     if (k == "conflict") p.conflict = parseConflict(k, v);
     if (k == "siblings") p.siblings = parseSiblings(k, v);
+    if (k == "restart") {
+      const auto r = parseUnsigned(k, v);
+      if (r > 1000000) {
+        throw InputError("parameter 'restart': expected 0 to 1000000, got '" + v + "'");
+      }
+      p.restart_per_agent = std::uint32_t(r);
+    }
   }
   return p;
 }
@@ -92,6 +99,7 @@ ParamList PbsSolver::Params::toList() const {
   ParamList list = priorityList(*this);
   list.emplace_back("conflict", conflictName(conflict));
   list.emplace_back("siblings", siblingsName(siblings));
+  list.emplace_back("restart", std::to_string(restart_per_agent));
   return list;
 }
 SolveResult PbsSolver::solve(const SolveInput& input) {
@@ -101,6 +109,7 @@ SolveResult PbsSolver::solve(const SolveInput& input) {
   options.avoidance_table = params_.avoidance_table;
   options.conflict = params_.conflict;
   options.siblings = params_.siblings;
+  options.restart_per_agent = params_.restart_per_agent;
   return detail::prioritySearch(input, options);
 }
 
