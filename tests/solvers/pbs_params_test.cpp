@@ -31,6 +31,10 @@ const std::vector<ParamList> kVariants = {
     {{"conflict", "earliest"}, {"siblings", "cost"}},
     {{"conflict", "newest"}, {"siblings", "cost"}},
     {{"conflict", "newest"}, {"siblings", "lazy"}, {"low_level", "sipp"}},
+    {{"siblings", "lazy"}, {"restart", "0"}},
+    {{"siblings", "lazy"}, {"restart", "1"}},
+    {{"siblings", "cost"}, {"restart", "1"}},
+    {{"conflict", "earliest"}, {"siblings", "lazy"}, {"restart", "2"}},
 };
 
 std::string describe(const ParamList& params) {
@@ -129,6 +133,29 @@ TEST(PbsParams, LazySiblingsGenerateOneChildAtATime) {
   EXPECT_LT(cost.stats.ll_expanded, eager.stats.ll_expanded);
 }
 
+TEST(PbsParams, RestartStartsOverWithEagerSiblings) {
+  const Problem p = crossingRoom();
+  const SolveResult lazy = solveWith("pbs", p, 20, {{"siblings", "lazy"}, {"restart", "0"}});
+  const SolveResult eager = solveWith("pbs", p, 20, {{"siblings", "eager"}});
+  ASSERT_TRUE(lazy.solved());
+  ASSERT_TRUE(eager.solved());
+  // The lazy dive takes more than ten expansions (one per agent), so restart = 1 starts over
+  // after ten: the search then makes eager's choices from the root, so it ends with eager's
+  // solution, having spent ten more expansions.
+  ASSERT_GT(lazy.stats.hl_expanded, 10u);
+  const SolveResult restarted = solveWith("pbs", p, 20, {{"siblings", "lazy"}, {"restart", "1"}});
+  ASSERT_TRUE(restarted.solved());
+  expectValid(p, restarted);
+  EXPECT_EQ(restarted.solution, eager.solution);
+  EXPECT_EQ(restarted.stats.hl_expanded, eager.stats.hl_expanded + 10);
+  // A limit the dive stays below changes nothing.
+  const std::string enough = std::to_string(lazy.stats.hl_expanded / 10 + 1);
+  const SolveResult unchanged =
+      solveWith("pbs", p, 20, {{"siblings", "lazy"}, {"restart", enough}});
+  EXPECT_EQ(unchanged.solution, lazy.solution);
+  EXPECT_EQ(unchanged.stats.hl_expanded, lazy.stats.hl_expanded);
+}
+
 TEST(PbsParams, DefaultsAreTheDocumentedValues) {
   const Problem p = crossingRoom();
   const SolveResult by_default = solveWith("pbs", p, 20);
@@ -149,6 +176,10 @@ TEST(PbsParams, AreRecordedAndChecked) {
   EXPECT_TRUE(has(makeSolver("pbs", {{"siblings", "eager"}})->params(), "siblings", "eager"));
   EXPECT_TRUE(has(makeSolver("pbs", {{"siblings", "cost"}})->params(), "siblings", "cost"));
   EXPECT_THROW(makeSolver("pbs", {{"siblings", "both"}}), InputError);
+  EXPECT_TRUE(has(makeSolver("pbs", {{"restart", "7"}})->params(), "restart", "7"));
+  for (const char* bad : {"-1", "x", "1.5", "1000001"}) {
+    EXPECT_THROW(makeSolver("pbs", {{"restart", bad}}), InputError) << bad;
+  }
   EXPECT_TRUE(has(makeSolver("pbs", {{"conflict", "earliest"}})->params(), "conflict", "earliest"));
   try {
     makeSolver("pbs", {{"conflict", "latest"}});
@@ -160,9 +191,11 @@ TEST(PbsParams, AreRecordedAndChecked) {
   // CBSw/P keeps its parameters (and the parameter text of its result rows).
   EXPECT_THROW(makeSolver("cbswp", {{"conflict", "newest"}}), InputError);
   EXPECT_THROW(makeSolver("cbswp", {{"siblings", "lazy"}}), InputError);
+  EXPECT_THROW(makeSolver("cbswp", {{"restart", "4"}}), InputError);
   for (const auto& [k, v] : makeSolver("cbswp")->params()) {
     EXPECT_NE(k, "conflict");
     EXPECT_NE(k, "siblings");
+    EXPECT_NE(k, "restart");
   }
 }
 
