@@ -133,7 +133,9 @@
 ///   Measured in cbsh (peer_table, r = 1, scenarios 1-3 of the five maps of issue 13, 30 s of
 ///   CPU, one run, load average about 2 on 2 cores): the medians of the largest k solved rose
 ///   from 76 to 84 on random-32-32-10, from 48 to 56 on den312d and from 100 to 120 on
-///   empty-32-32, and stayed 36 on room-32-32-4 and 24 on maze-32-32-2. Applying only rectangles
+///   empty-32-32, and stayed 36 on room-32-32-4 and 24 on maze-32-32-2; at r = 2 (scenarios
+///   1-2) from 50 to 72 on random-32-32-10 and from 22 to 24 on den312d, the others unchanged;
+///   at r = 4 no median changed. Applying only rectangles
 ///   with cost-raising barriers was worse (mrmp solve -s cbsh, 12 instances at the frontier of
 ///   random-32-32-10 and den312d, 20 s each, one run: 10 solved with every rectangle, 9 with
 ///   those that have at least one cost-raising barrier, 6 with those that have two, 7 without
