@@ -41,6 +41,19 @@
 /// 30 s) where eager solves 84, and neither reaches the public PBS's 88 there (its median over the
 /// two scenarios: lazy 76, eager 82).
 ///
+/// Restart: "restart" = 4 (default) or any count of expansions per agent, 0 for never. With lazy
+/// or cost siblings, a search that has expanded restart x (number of agents) nodes without a
+/// solution starts over from the root with eager siblings (the tree is dropped, the statistics
+/// keep counting). Lazy dives that succeed are short (mrmp solve, at the frontier of the five maps
+/// of issue 13: 1.3 to 2.6 expansions per agent, e.g. maze-32-32-2 scenario 1 with 92 agents 210
+/// nodes, random-32-32-10 scenario 2 with 400 agents 631), while the ones that fail run on for
+/// thousands of nodes (maze-32-32-2 scenario 2 with 64 agents: 2,393 in 30 s), where eager
+/// solves. benchmarks/peer_table, r = 1, scenarios 1-2, 30 s of CPU, one run: with restart = 4
+/// the medians were random-32-32-10 375, room-32-32-4 130, maze-32-32-2 92, den312d 295,
+/// empty-32-32 475+ (lazy without restarts, an earlier run: 375 / 130 / 76 / 250 / 475+; the
+/// public PBS in issue 13: 280 / 120 / 88 / 220 / 300); restart = 2 and restart = 8 gave the same
+/// medians as 4 on maze-32-32-2, room-32-32-4 and den312d (another run, the same settings).
+///
 /// Status: `solved`; `infeasible` only when a goal is unreachable from its start (a proof);
 /// `exhausted` when the depth-first search has backtracked out of every branch (a solution may
 /// still exist: incomplete); `timeout`, `node_limit`, `interrupted` from the Termination.
@@ -63,8 +76,8 @@ class PbsSolver : public Solver {
     /// "siblings": eager | lazy | cost, which children an expansion makes (PrioritySiblings).
     PrioritySiblings siblings = PrioritySiblings::Lazy;
     /// "restart": with lazy or cost siblings, expansions per agent before the search starts
-    /// over with eager siblings (0: never).
-    std::uint32_t restart_per_agent = 0;
+    /// over with eager siblings (0: never; see the file comment).
+    std::uint32_t restart_per_agent = 4;
     static Params fromList(const ParamList& list);
     ParamList toList() const;
   };

@@ -160,7 +160,8 @@ TEST(PbsParams, DefaultsAreTheDocumentedValues) {
   const Problem p = crossingRoom();
   const SolveResult by_default = solveWith("pbs", p, 20);
   const SolveResult expl = solveWith(
-      "pbs", p, 20, {{"conflict", "newest"}, {"siblings", "lazy"}, {"low_level", "auto"}});
+      "pbs", p, 20,
+      {{"conflict", "newest"}, {"siblings", "lazy"}, {"low_level", "auto"}, {"restart", "4"}});
   ASSERT_TRUE(by_default.solved());
   EXPECT_EQ(by_default.stats.hl_generated, expl.stats.hl_generated);
   EXPECT_EQ(by_default.stats.ll_expanded, expl.stats.ll_expanded);
@@ -173,6 +174,7 @@ TEST(PbsParams, AreRecordedAndChecked) {
   };
   EXPECT_TRUE(has(makeSolver("pbs")->params(), "conflict", "newest"));
   EXPECT_TRUE(has(makeSolver("pbs")->params(), "siblings", "lazy"));
+  EXPECT_TRUE(has(makeSolver("pbs")->params(), "restart", "4"));
   EXPECT_TRUE(has(makeSolver("pbs", {{"siblings", "eager"}})->params(), "siblings", "eager"));
   EXPECT_TRUE(has(makeSolver("pbs", {{"siblings", "cost"}})->params(), "siblings", "cost"));
   EXPECT_THROW(makeSolver("pbs", {{"siblings", "both"}}), InputError);
