@@ -7,8 +7,9 @@
 
 #include "mrmp/envs/problem.hpp"
 #include "mrmp/experiments/report_data.hpp"
-#include "mrmp/validate.hpp"
 #include "mrmp/solvers/solver_registry.hpp"
+#include "mrmp/validate.hpp"
+#include "solve_check.hpp"
 #include "test_support.hpp"
 
 namespace mrmp {
@@ -88,6 +89,32 @@ TEST(StudySample, CbsCostsEqualTheStudysAndCbswpNeverBeatsThem) {
     ++checked;
   }
   EXPECT_GE(checked, 200);
+}
+
+// cbsh (every CBS improvement on) is optimal too: the study's CBS costs on a spread of its
+// instances, at every resolution.
+TEST(StudySample, CbshCostsEqualTheStudysCbsCosts) {
+  MRMP_REQUIRE_MOVINGAI(movingai);
+  MRMP_REQUIRE_REFERENCE(reference);
+  const auto rows = readSample(reference / "paper-results-sample.csv");
+  std::map<std::pair<std::string, int>, int> taken;
+  Settings settings;
+  int checked = 0;
+  for (const Row& row : rows) {
+    if (row.algorithm != "cbs" || row.time > 2.0) continue;
+    int& n = taken[{row.map, row.r}];
+    if (n >= 24) continue;
+    ++n;
+    const Problem p = studyProblem(movingai, row.map, row.r, row.scenario, row.agents, settings);
+    SCOPED_TRACE(row.map + " r=" + std::to_string(row.r) + " scen " + std::to_string(row.scenario) +
+                 " k=" + std::to_string(row.agents));
+    const SolveResult res = testing::solveWith("cbsh", p, 30);
+    ASSERT_TRUE(res.solved()) << toString(res.status);
+    testing::expectValid(p, res);
+    EXPECT_DOUBLE_EQ(double(sumOfCosts(res.solution)) / row.r, row.cost);
+    ++checked;
+  }
+  EXPECT_GE(checked, 150);
 }
 
 // Instances whose constraint trees blow up when the low level breaks ties by exact occupancy
