@@ -39,7 +39,8 @@
 /// its nodes, for sums of costs 4-8 % higher. lazy is the default for the maps it wins; on
 /// maze-32-32-2 scenario 2 it dives without ever backtracking (k = 64: 1436 nodes, none pruned, in
 /// 30 s) where eager solves 84, and neither reaches the public PBS's 88 there (its median over the
-/// two scenarios: lazy 76, eager 82).
+/// two scenarios: lazy 76, eager 82); lazy with the eager restart below does (92). (These figures
+/// are without restarts.)
 ///
 /// Restart: "restart" = 4 (default) or any count of expansions per agent, 0 for never. With lazy
 /// or cost siblings, a search that has expanded restart x (number of agents) nodes without a
