@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <memory>
 #include <random>
 #include <string>
 #include <utility>
@@ -101,6 +102,46 @@ TEST(RectangleReasoner, FindsTheBarriersOfTwoAgentsCrossingARectangle) {
   const Conflict d{ConflictKind::Vertex, 3, 0, 1, vertexPlace(cell(3, 3)), vertexPlace(cell(2, 3))};
   RectangleReasoner other(q.instance, *q.conflicts);
   EXPECT_FALSE(other.find(d, u, nullptr, nullptr).has_value());
+}
+
+// A copy of lattice roadmap `r` whose edges last `duration`, with a diagonal edge added from
+// lattice point (0, 0) to (1, 1) when `diagonal`.
+Roadmap latticeCopy(const Roadmap& r, Timestep duration, bool diagonal) {
+  RoadmapBuilder b(r.space());
+  b.setLattice(*r.lattice());
+  for (VertexId v = 0; v < VertexId(r.numVertices()); ++v) {
+    b.addLatticeVertex(r.latticeX(v), r.latticeY(v), r.config(v));
+  }
+  for (EdgeId e = 0; e < EdgeId(r.numEdges()); ++e) {
+    if (r.source(e) < r.target(e)) b.addEdge(r.source(e), r.target(e), duration);
+  }
+  if (diagonal) b.addEdge(r.latticeVertex(0, 0), r.latticeVertex(1, 1), duration);
+  return std::move(b).build();
+}
+
+TEST(RectangleReasoner, RefusesRoadmapsThatAreNotUnitFourConnectedLattices) {
+  const Problem p = gridProblem(openGrid(), 1, crossing());
+  auto cell = [&](int x, int y) { return p.setting->grid->cellVertex(x, y); };
+  Solution s(2);
+  for (int x = 0; x <= 6; ++x) s[0].push_back({cell(x, 2), x});
+  for (int y = 3; y <= 4; ++y) s[0].push_back({cell(6, y), 6 + y - 2});
+  for (int y = 0; y <= 6; ++y) s[1].push_back({cell(2, y), y});
+  for (int x = 3; x <= 4; ++x) s[1].push_back({cell(x, 6), 6 + x - 2});
+  const Conflict c{ConflictKind::Vertex, 2, 0, 1, vertexPlace(cell(2, 2)), vertexPlace(cell(2, 2))};
+  const Roadmap& r = p.instance.roadmap(0);
+  // The same lattice and paths: a rectangle (the reasoner test above checks which).
+  Instance same = p.instance;
+  RectangleReasoner on_grid(same, *p.conflicts);
+  EXPECT_TRUE(on_grid.find(c, s, nullptr, nullptr).has_value());
+  // One diagonal edge, or edges of two timesteps: no rectangle, whatever the paths.
+  for (const auto& [duration, diagonal] : {std::pair<Timestep, bool>{1, true}, {2, false}}) {
+    SCOPED_TRACE(std::to_string(duration) + (diagonal ? " diagonal" : ""));
+    Instance other = p.instance;
+    const auto copy = std::make_shared<const Roadmap>(latticeCopy(r, duration, diagonal));
+    for (Agent& a : other.agents) a.roadmap = copy;
+    RectangleReasoner reasoner(other, *p.conflicts);
+    EXPECT_FALSE(reasoner.find(c, s, nullptr, nullptr).has_value());
+  }
 }
 
 TEST(CbsRectangle, BarriersResolveTwoAgentsCrossingARectangle) {
