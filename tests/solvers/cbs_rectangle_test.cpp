@@ -65,16 +65,23 @@ TEST(RectangleConstraintTable, BarrierForbidsEachPointAtItsTimeAndSkipsObstacles
 GridMap openGrid() { return GridMap(7, 7); }
 std::vector<Cells> crossing() { return {{0, 2, 6, 4}, {2, 0, 4, 6}}; }
 
-TEST(RectangleReasoner, FindsTheBarriersOfTwoAgentsCrossingARectangle) {
-  const Problem p = gridProblem(openGrid(), 1, crossing());
+// Paths of the crossing on `p` (at r = 1): agent 0 along y = 2, then up; agent 1 along x = 2,
+// then right. They meet at (2, 2) at time 2: that conflict.
+std::pair<Solution, Conflict> crossingPaths(const Problem& p) {
   auto cell = [&](int x, int y) { return p.setting->grid->cellVertex(x, y); };
-  // Agent 0 along y = 2, then up; agent 1 along x = 2, then right: they meet at (2, 2) at 2.
   Solution s(2);
   for (int x = 0; x <= 6; ++x) s[0].push_back({cell(x, 2), x});
   for (int y = 3; y <= 4; ++y) s[0].push_back({cell(6, y), 6 + y - 2});
   for (int y = 0; y <= 6; ++y) s[1].push_back({cell(2, y), y});
   for (int x = 3; x <= 4; ++x) s[1].push_back({cell(x, 6), 6 + x - 2});
-  const Conflict c{ConflictKind::Vertex, 2, 0, 1, vertexPlace(cell(2, 2)), vertexPlace(cell(2, 2))};
+  return {
+      s, Conflict{ConflictKind::Vertex, 2, 0, 1, vertexPlace(cell(2, 2)), vertexPlace(cell(2, 2))}};
+}
+
+TEST(RectangleReasoner, FindsTheBarriersOfTwoAgentsCrossingARectangle) {
+  const Problem p = gridProblem(openGrid(), 1, crossing());
+  auto cell = [&](int x, int y) { return p.setting->grid->cellVertex(x, y); };
+  const auto [s, c] = crossingPaths(p);
   RectangleReasoner reasoner(p.instance, *p.conflicts);
   const auto rect = reasoner.find(c, s, nullptr, nullptr);
   ASSERT_TRUE(rect.has_value());
@@ -121,13 +128,7 @@ Roadmap latticeCopy(const Roadmap& r, Timestep duration, bool diagonal) {
 
 TEST(RectangleReasoner, RefusesRoadmapsThatAreNotUnitFourConnectedLattices) {
   const Problem p = gridProblem(openGrid(), 1, crossing());
-  auto cell = [&](int x, int y) { return p.setting->grid->cellVertex(x, y); };
-  Solution s(2);
-  for (int x = 0; x <= 6; ++x) s[0].push_back({cell(x, 2), x});
-  for (int y = 3; y <= 4; ++y) s[0].push_back({cell(6, y), 6 + y - 2});
-  for (int y = 0; y <= 6; ++y) s[1].push_back({cell(2, y), y});
-  for (int x = 3; x <= 4; ++x) s[1].push_back({cell(x, 6), 6 + x - 2});
-  const Conflict c{ConflictKind::Vertex, 2, 0, 1, vertexPlace(cell(2, 2)), vertexPlace(cell(2, 2))};
+  const auto [s, c] = crossingPaths(p);
   const Roadmap& r = p.instance.roadmap(0);
   // The same lattice and paths: a rectangle (the reasoner test above checks which).
   Instance same = p.instance;
