@@ -139,7 +139,7 @@ TEST(CbsCorridor, OptimalOnRandomNarrowMaps) {
       21, 60,
       [](int trial) {
         return trial % 4 == 3 ? testing::RandomGrid{5, 3, 5, 2, 2}
-                              : testing::RandomGrid{7, 5, 11, 1, 4};
+                              : testing::RandomGrid{7, 5, 11, 4, 1};
       },
       {{"cbs", {{"corridor_reasoning", "true"}}},
        {"cbs", {{"corridor_reasoning", "true"}, {"low_level", "sipp"}}},

@@ -11,6 +11,7 @@
 #include <numeric>
 #include <random>
 
+#include "cbs_option_checks.hpp"
 #include "grid_instances.hpp"
 #include "mrmp/envs/problem.hpp"
 #include "mrmp/error.hpp"
@@ -58,11 +59,8 @@ SolveResult solveWith(const std::string& solver, const Problem& p, const ParamLi
 
 // Every option alone, the combinations, and cbsh (prioritize_conflicts, bypass, wdg, target,
 // corridor and rectangle reasoning, disjoint splitting) with each of its reasonings off.
-struct Variant {
-  std::string solver;
-  ParamList params;
-};
-std::vector<Variant> variants() {
+using testing::SolverVariant;
+std::vector<SolverVariant> variants() {
   return {{"cbs", {{"prioritize_conflicts", "true"}}},
           {"cbs", {{"bypass", "true"}}},
           {"cbs", {{"heuristic", "cg"}}},
@@ -95,46 +93,16 @@ std::vector<Variant> variants() {
           {"cbsh", {{"rectangle_reasoning", "false"}}}};
 }
 
-std::string describe(const Variant& v) {
-  std::string s = v.solver;
-  for (const auto& [k, val] : v.params) s += " " + k + "=" + val;
-  return s;
-}
-
 // Random instances: every variant solves what vanilla CBS solves, at its cost, validly.
 // Returns the number of instances compared.
 template <class Make>
 int compareOnRandomInstances(std::uint64_t seed, int trials, int w, int h, int obstacles,
                              int agents, Make make) {
-  std::mt19937_64 rng(seed);
-  int compared = 0;
-  for (int trial = 0; trial < trials; ++trial) {
-    GridMap map(w, h);
-    for (int k = 0; k < obstacles; ++k) map.setBlocked(int(rng() % w), int(rng() % h));
-    const auto cells = testing::randomStartsAndGoals(map, agents, rng);
-    if (!cells) continue;
-    Problem p;
-    try {
-      p = make(map, *cells, trial);
-    } catch (const InputError&) {
-      continue;  // an unreachable goal or a start off the roadmap: not a test instance
-    }
-    SCOPED_TRACE("trial " + std::to_string(trial));
-    const SolveResult vanilla = solveWith("cbs", p, {}, 2);
-    if (!vanilla.solved()) continue;  // unsolvable, or too hard for a unit test
-    const long long optimum = sumOfCosts(vanilla.solution);
-    for (const Variant& v : variants()) {
-      SCOPED_TRACE(describe(v));
-      const SolveResult r = solveWith(v.solver, p, v.params);
-      EXPECT_TRUE(r.solved()) << toString(r.status);
-      if (!r.solved()) continue;
-      const ValidationResult valid = validateSolution(p.instance, r.solution, *p.geometry);
-      EXPECT_TRUE(valid.valid) << valid.violation;
-      EXPECT_EQ(sumOfCosts(r.solution), optimum);
-    }
-    ++compared;
-  }
-  return compared;
+  return testing::compareWithVanilla(seed, trials,
+                                     [&](int) {
+                                       return testing::RandomGrid{w, h, obstacles, agents};
+                                     },
+                                     make, variants(), {});
 }
 
 TEST(CbsImprovements, OptimalOnRandomGridsAtResolutionOne) {
@@ -179,8 +147,8 @@ TEST(CbsImprovements, HeuristicsSeeDisjointCardinalConflictsAtTheRoot) {
   ASSERT_TRUE(vanilla.solved());
   EXPECT_EQ(sumOfCosts(vanilla.solution), 10);
   EXPECT_EQ(vanilla.stats.hl_expanded, 4u);
-  for (const Variant& v : variants()) {
-    SCOPED_TRACE(describe(v));
+  for (const SolverVariant& v : variants()) {
+    SCOPED_TRACE(testing::describe(v));
     const SolveResult r = solveWith(v.solver, p, v.params);
     ASSERT_TRUE(r.solved());
     EXPECT_EQ(sumOfCosts(r.solution), 10);

@@ -35,20 +35,34 @@ inline void expectBooleanCbsOption(const std::string& key, bool in_cbsh) {
   EXPECT_THROW(makeSolver("pbs", {{key, "true"}}), InputError);
 }
 
-/// The size of one random grid instance.
-struct RandomGrid {
-  int width, height, obstacles, resolution, agents;
+/// A solver and its parameters.
+struct SolverVariant {
+  std::string solver;
+  ParamList params;
 };
 
-/// A solver and its parameters.
-using SolverVariant = std::pair<std::string, ParamList>;
+/// "solver key=value ...", for traces.
+inline std::string describe(const SolverVariant& v) {
+  std::string s = v.solver;
+  for (const auto& [k, val] : v.params) s += " " + k + "=" + val;
+  return s;
+}
 
-/// For `trials` random instances (grid(trial) gives the size; obstacles and start/goal cells
-/// drawn from `seed`), every variant solves what vanilla CBS (with SIPP, 2 s) solves, validly
-/// and at its cost. Returns the number of instances compared.
-template <class Grid>
-int compareWithVanillaOnRandomGrids(std::uint64_t seed, int trials, Grid grid,
-                                    const std::vector<SolverVariant>& variants) {
+/// The random map and agents of one trial (resolution: for the hybrid grid problems of
+/// compareWithVanillaOnRandomGrids).
+struct RandomGrid {
+  int width, height, obstacles, agents, resolution = 1;
+};
+
+/// For `trials` random instances: grid(trial) gives the map size, the number of obstacles and
+/// of agents (obstacle and start/goal cells drawn from `seed`), make(map, cells, trial) the
+/// problem (an InputError skips the trial). Every variant solves what vanilla CBS (with
+/// `vanilla` parameters, 2 s) solves, within 20 s, validly and at its cost. Returns the number of
+/// instances compared.
+template <class Grid, class Make>
+int compareWithVanilla(std::uint64_t seed, int trials, Grid grid, Make make,
+                       const std::vector<SolverVariant>& variants,
+                       const ParamList& vanilla_params) {
   std::mt19937_64 rng(seed);
   int compared = 0;
   for (int trial = 0; trial < trials; ++trial) {
@@ -61,19 +75,17 @@ int compareWithVanillaOnRandomGrids(std::uint64_t seed, int trials, Grid grid,
     if (!cells) continue;
     Problem p;
     try {
-      p = gridProblem(map, g.resolution, *cells);
+      p = make(map, *cells, trial);
     } catch (const InputError&) {
-      continue;  // an unreachable goal: not a test instance
+      continue;  // an unreachable goal or a start off the roadmap: not a test instance
     }
     SCOPED_TRACE("trial " + std::to_string(trial));
-    const SolveResult vanilla = solveWith("cbs", p, 2, {{"low_level", "sipp"}});
+    const SolveResult vanilla = solveWith("cbs", p, 2, vanilla_params);
     if (!vanilla.solved()) continue;  // unsolvable, or too hard for a unit test
-    for (const auto& [solver, params] : variants) {
-      std::string name = solver;
-      for (const auto& [k, v] : params) name += " " + k + "=" + v;
-      SCOPED_TRACE(name);
-      const SolveResult res = solveWith(solver, p, 20, params);
-      EXPECT_TRUE(res.solved());
+    for (const SolverVariant& v : variants) {
+      SCOPED_TRACE(describe(v));
+      const SolveResult res = solveWith(v.solver, p, 20, v.params);
+      EXPECT_TRUE(res.solved()) << toString(res.status);
       if (!res.solved()) continue;
       expectValid(p, res);
       EXPECT_EQ(sumOfCosts(res.solution), sumOfCosts(vanilla.solution));
@@ -81,6 +93,18 @@ int compareWithVanillaOnRandomGrids(std::uint64_t seed, int trials, Grid grid,
     ++compared;
   }
   return compared;
+}
+
+/// compareWithVanilla on hybrid grid problems at grid(trial).resolution, against vanilla CBS
+/// with SIPP.
+template <class Grid>
+int compareWithVanillaOnRandomGrids(std::uint64_t seed, int trials, Grid grid,
+                                    const std::vector<SolverVariant>& variants) {
+  return compareWithVanilla(seed, trials, grid,
+                            [&](const GridMap& map, const std::vector<Cells>& cells, int trial) {
+                              return gridProblem(map, grid(trial).resolution, cells);
+                            },
+                            variants, {{"low_level", "sipp"}});
 }
 
 }  // namespace mrmp::testing

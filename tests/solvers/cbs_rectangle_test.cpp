@@ -184,8 +184,8 @@ TEST(CbsRectangle, OptimalOnRandomOpenGrids) {
   const int compared = testing::compareWithVanillaOnRandomGrids(
       31, 60,
       [](int trial) {
-        return trial % 4 == 3 ? testing::RandomGrid{4, 4, 2, 2, 3}
-                              : testing::RandomGrid{7, 7, 3, 1, 10};
+        return trial % 4 == 3 ? testing::RandomGrid{4, 4, 2, 3, 2}
+                              : testing::RandomGrid{7, 7, 3, 10, 1};
       },
       {{"cbs", {{"rectangle_reasoning", "true"}}},
        {"cbs", {{"rectangle_reasoning", "true"}, {"low_level", "sipp"}}},
