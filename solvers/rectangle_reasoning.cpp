@@ -13,15 +13,13 @@ struct Point {
 
 int sign(std::int32_t d) { return d > 0 ? 1 : d < 0 ? -1 : 0; }
 
-// The vertex of `path` at every integer time 0..size-1 (unit edges: one step per timestep), and
-// the last time up to which the path is at every step at its lattice distance from its start.
-Timestep manhattanPrefix(const Roadmap& r, const Path& path, std::vector<VertexId>& at) {
-  at.clear();
-  for (const PathStep& s : path) at.push_back(s.vertex);
-  const Point s{r.latticeX(at[0]), r.latticeY(at[0])};
+// The last time up to which `path` is at every step at its lattice distance from its start
+// (unit edges: step t of the path is its vertex at time t).
+Timestep manhattanPrefix(const Roadmap& r, const Path& path) {
+  const Point s{r.latticeX(path[0].vertex), r.latticeY(path[0].vertex)};
   Timestep end = 0;
-  while (end + 1 < Timestep(at.size())) {
-    const VertexId v = at[std::size_t(end) + 1];
+  while (end + 1 < Timestep(path.size())) {
+    const VertexId v = path[std::size_t(end) + 1].vertex;
     if (std::abs(r.latticeX(v) - s.x) + std::abs(r.latticeY(v) - s.y) != end + 1) break;
     ++end;
   }
@@ -64,30 +62,28 @@ std::optional<RectangleReasoner::Rectangle> RectangleReasoner::find(const Confli
   if (&instance_.roadmap(agent[1]) != &r || !unitLattice(r)) return std::nullopt;
   const Mdd* mdd[2] = {mdd_a, mdd_b};
   const Timestep t = std::max<Timestep>(conflict.t, 0);
-  Timestep prefix[2];
-  std::vector<Timestep> times[2];
+  const Path* path[2] = {&solution[agent[0]], &solution[agent[1]]};
+  // Candidate corner times on each prefix, and whether the MDD has only that vertex then.
+  std::vector<std::pair<Timestep, bool>> times[2];
   for (int i = 0; i < 2; ++i) {
-    prefix[i] = manhattanPrefix(r, solution[agent[i]], positions_[i]);
-    if (prefix[i] < t) return std::nullopt;  // the conflict is past a Manhattan prefix
-    times[i].push_back(t);
-    if (mdd[i] && !mdd[i]->empty()) {
-      for (Timestep u = t + 1; u < prefix[i]; ++u) {
-        if (mdd[i]->onlyPlace(vertexPlace(positions_[i][std::size_t(u)]), false, u)) {
-          times[i].push_back(u);
-        }
-      }
+    const Timestep prefix = manhattanPrefix(r, *path[i]);
+    if (prefix < t) return std::nullopt;  // the conflict is past a Manhattan prefix
+    const bool have_mdd = mdd[i] && !mdd[i]->empty();
+    for (Timestep u = t; u <= prefix; ++u) {
+      const bool single =
+          have_mdd && mdd[i]->onlyPlace(vertexPlace((*path[i])[std::size_t(u)].vertex), false, u);
+      if (u == t || u == prefix || single) times[i].emplace_back(u, single);
     }
-    if (prefix[i] > t) times[i].push_back(prefix[i]);
   }
   auto point = [&](VertexId v) { return Point{r.latticeX(v), r.latticeY(v)}; };
-  const Point start[2] = {point(positions_[0][0]), point(positions_[1][0])};
+  const Point start[2] = {point((*path[0])[0].vertex), point((*path[1])[0].vertex)};
 
   std::optional<Rectangle> best;
-  for (const Timestep ta : times[0]) {
-    for (const Timestep tb : times[1]) {
-      const Timestep at[2] = {ta, tb};
-      const Point goal[2] = {point(positions_[0][std::size_t(ta)]),
-                             point(positions_[1][std::size_t(tb)])};
+  for (const auto& [ta, single_a] : times[0]) {
+    for (const auto& [tb, single_b] : times[1]) {
+      const bool single[2] = {single_a, single_b};
+      const Point goal[2] = {point((*path[0])[std::size_t(ta)].vertex),
+                             point((*path[1])[std::size_t(tb)].vertex)};
       // Axis directions in which both prefixes move (or stay).
       int dx[2];
       bool opposite = false;
@@ -107,12 +103,7 @@ std::optional<RectangleReasoner::Rectangle> RectangleReasoner::find(const Confli
       if (rg.x < rs.x || rg.y < rs.y) continue;
       // Cardinal branches: the agent's prefix point is in every MDD path and the barrier spans
       // every place where such a path can cross it.
-      auto singleton = [&](int i) {
-        return mdd[i] && !mdd[i]->empty() &&
-               mdd[i]->onlyPlace(vertexPlace(positions_[i][std::size_t(at[i])]), false, at[i]);
-      };
-      const int cardinal =
-          int(g[v].x == rg.x && singleton(v)) + int(g[h].y == rg.y && singleton(h));
+      const int cardinal = int(g[v].x == rg.x && single[v]) + int(g[h].y == rg.y && single[h]);
       const long long area = (long long)(rg.x - rs.x + 1) * (rg.y - rs.y + 1);
       if (best &&
           (cardinal < best->cardinal || (cardinal == best->cardinal && area <= best->area))) {
@@ -136,8 +127,9 @@ std::optional<RectangleReasoner::Rectangle> RectangleReasoner::find(const Confli
           if (first == kNoVertex) first = w;
           last = w;
           last_time = when;
-          const auto& pos = positions_[i];
-          breaks |= when < Timestep(pos.size()) ? pos[std::size_t(when)] == w : pos.back() == w;
+          const Path& route = *path[i];
+          breaks |=
+              (when < Timestep(route.size()) ? route[std::size_t(when)] : route.back()).vertex == w;
         }
         blocked = breaks;
         barrier[i] = Constraint{agent[i], ConstraintKind::Barrier, first, last, last_time};

@@ -89,7 +89,6 @@ class RectangleReasoner {
   std::unordered_map<const Roadmap*, bool> unit_lattice_;
   std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<std::int8_t>> collide_;
   std::vector<Place> scratch_;
-  std::vector<VertexId> positions_[2];
 };
 
 }  // namespace mrmp::detail
